@@ -1,0 +1,177 @@
+//! The safe trait a model implements, and the facts it declares about itself.
+
+use crate::store::Store;
+use crate::variables::Declarer;
+use std::path::{Path, PathBuf};
+
+/// Errors a model reports; each becomes `fmi2Error` with the message logged.
+#[derive(Debug, thiserror::Error, Clone, PartialEq)]
+pub enum ModelError {
+    /// A parameter value that the model cannot work with.
+    #[error("parameter {name} = {value}: {reason}")]
+    InvalidParameter {
+        /// Variable name.
+        name: String,
+        /// The offending value, formatted.
+        value: String,
+        /// Why it is rejected and what is accepted.
+        reason: String,
+    },
+    /// A computed value that is not finite (the step is rejected, the instance is unchanged).
+    #[error("{what} is not finite at t = {time} s: {hint}")]
+    NonFinite {
+        /// What became non-finite.
+        what: String,
+        /// Simulation time.
+        time: f64,
+        /// What the user can do (e.g. reduce the step, check the inputs).
+        hint: String,
+    },
+    /// A resource (e.g. a `.fis` rule base) could not be loaded.
+    #[error("resource {path}: {reason}")]
+    Resource {
+        /// The file involved.
+        path: String,
+        /// What went wrong (parser message with line number, I/O error).
+        reason: String,
+    },
+    /// Anything else, with a message a user can act on.
+    #[error("{0}")]
+    Other(String),
+}
+
+/// Result type of model callbacks.
+pub type ModelResult<T = ()> = Result<T, ModelError>;
+
+/// Severity of a message a model logs through the host's logger.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum LogLevel {
+    /// Informational (status fmi2OK), shown only when its category is enabled.
+    Info,
+    /// A warning (status fmi2Warning); the call returns at least `fmi2Warning`.
+    Warning,
+}
+
+/// What the export layer gives a model at each callback: logging and the resource folder.
+pub trait Context {
+    /// The instance name given to `fmi2Instantiate`.
+    fn instance_name(&self) -> &str;
+    /// The decoded `fmuResourceLocation` folder, if the host gave one.
+    fn resource_dir(&self) -> Option<&Path>;
+    /// Log through the host's callback in `category` (one of the model's or the layer's
+    /// log categories). Warnings also raise the status of the current call to `fmi2Warning`.
+    fn log(&mut self, level: LogLevel, category: &str, message: &str);
+
+    /// Path of a file in the FMU's `resources/` folder.
+    fn resource(&self, name: &str) -> Option<PathBuf> {
+        self.resource_dir().map(|d| d.join(name))
+    }
+    /// Log a warning in the `logStatusWarning` category.
+    fn warn(&mut self, message: &str) {
+        self.log(LogLevel::Warning, crate::LOG_WARNING, message)
+    }
+}
+
+/// `DefaultExperiment` of the model description: the book's run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DefaultExperiment {
+    /// Start time, s.
+    pub start_time: f64,
+    /// Stop time, s.
+    pub stop_time: f64,
+    /// Recommended communication step, s.
+    pub step_size: f64,
+    /// Integration tolerance, if the model uses one.
+    pub tolerance: Option<f64>,
+}
+
+/// Facts for `documentation/index.html`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Documentation {
+    /// Book section, e.g. `"9.1 (Liu, Advanced Sliding Mode Control, Ch. 9)"`.
+    pub book_section: &'static str,
+    /// What the model does, in one or more paragraphs (HTML allowed).
+    pub summary: &'static str,
+    /// The equations, one per entry (plain text, rendered in `<pre>`).
+    pub equations: &'static [&'static str],
+    /// Recommended communication step and coupling (e.g. "1 ms, Gauss-Seidel, plant first").
+    pub coupling: &'static str,
+    /// How the model integrates over a step (method, substeps, tolerance parameter).
+    pub integration: &'static str,
+    /// Further notes: deviations from the book text, conventions, wiring (HTML allowed).
+    pub notes: &'static [&'static str],
+}
+
+/// A file shipped in the FMU's `resources/` folder.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Resource {
+    /// File name inside `resources/`.
+    pub name: &'static str,
+    /// Contents.
+    pub contents: &'static [u8],
+}
+
+/// Fixed facts about a model, besides its variables.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelMeta {
+    /// `modelIdentifier` and `modelName`: also the name of the `.so` and the `.fmu`.
+    pub model_identifier: &'static str,
+    /// One-line description for the XML.
+    pub description: &'static str,
+    /// Author / organisation for the XML.
+    pub author: &'static str,
+    /// Version of the model (the XML `version` attribute).
+    pub version: &'static str,
+    /// The book's run.
+    pub default_experiment: DefaultExperiment,
+    /// Log categories of the model, besides the layer's own: (name, description).
+    pub log_categories: &'static [(&'static str, &'static str)],
+    /// Documentation.
+    pub documentation: Documentation,
+    /// Files for `resources/`.
+    pub resources: &'static [Resource],
+}
+
+/// A co-simulation model in safe Rust.
+///
+/// The export layer calls these methods; it owns the [`Store`], enforces the FMI state machine
+/// and the rules on which variables may be set when, checks values against `min`/`max`, and
+/// turns errors into FMI statuses with logged messages.
+///
+/// Call order: [`Model::declare`] (once per instantiation), [`Model::new`] at `fmi2Instantiate`,
+/// [`Model::initialize`] at `fmi2ExitInitializationMode` (and before the first output read in
+/// initialization mode), [`Model::outputs`] whenever outputs are read after inputs changed,
+/// [`Model::do_step`] at `fmi2DoStep` (followed by [`Model::outputs`] at the new time), and
+/// [`Model::restored`] after `fmi2SetFMUstate`, `fmi2DeSerializeFMUstate` or `fmi2Reset`.
+pub trait Model: Sized + Send + 'static {
+    /// Handles to the declared variables.
+    type Vars: Copy + Send + Sync + 'static;
+
+    /// Fixed facts: identifier, description, default experiment, documentation, resources.
+    fn meta() -> ModelMeta;
+
+    /// Declare every variable once; the handles returned are passed to [`Model::new`].
+    fn declare(d: &mut Declarer) -> Self::Vars;
+
+    /// Create the model (at `fmi2Instantiate`). Do not read parameters here: they are set later.
+    fn new(vars: Self::Vars, ctx: &mut dyn Context) -> ModelResult<Self>;
+
+    /// Check parameters, load resources, set initial states from parameters, at time `t`.
+    /// Called when the first output is read in initialization mode and at
+    /// `fmi2ExitInitializationMode` (it must be idempotent for unchanged parameters).
+    fn initialize(&mut self, t: f64, store: &mut Store, ctx: &mut dyn Context) -> ModelResult;
+
+    /// Compute every output (and calculated variable) at time `t` from the current inputs and
+    /// states. Must not change states.
+    fn outputs(&mut self, t: f64, store: &mut Store, ctx: &mut dyn Context) -> ModelResult;
+
+    /// Advance states from `t` to `t + h` with the inputs held. On error the layer restores the
+    /// store as it was before the call.
+    fn do_step(&mut self, t: f64, h: f64, store: &mut Store, ctx: &mut dyn Context) -> ModelResult;
+
+    /// Rebuild anything cached outside the store (e.g. a parsed rule base) after the store was
+    /// replaced by a saved state or reset.
+    fn restored(&mut self, _store: &Store, _ctx: &mut dyn Context) -> ModelResult {
+        Ok(())
+    }
+}

@@ -1,0 +1,125 @@
+//! The values of every declared variable of one instance.
+//!
+//! The store is the whole observable state of an instance: parameters, inputs, outputs and
+//! locals (adaptive states, memories). Models keep their dynamic state here, not in their own
+//! fields, so that `fmi2GetFMUstate` and serialization capture it without model code.
+
+use crate::variables::{BaseType, Boolean, Integer, Real, RealArray, Str, VarKind, Variable};
+use std::ops::{Index, IndexMut};
+
+/// Typed value arrays, indexed by value reference.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Store {
+    pub(crate) reals: Vec<f64>,
+    pub(crate) integers: Vec<i32>,
+    pub(crate) booleans: Vec<bool>,
+    pub(crate) strings: Vec<String>,
+}
+
+impl Store {
+    /// A store holding the start values of `vars` (0 / false / "" where none is given).
+    pub fn from_start_values(vars: &[Variable]) -> Self {
+        let mut s = Store::default();
+        for v in vars {
+            match &v.kind {
+                VarKind::Real { start, .. } => set_at(&mut s.reals, v.vr, start.unwrap_or(0.0)),
+                VarKind::Integer { start, .. } => set_at(&mut s.integers, v.vr, start.unwrap_or(0)),
+                VarKind::Boolean { start } => set_at(&mut s.booleans, v.vr, start.unwrap_or(false)),
+                VarKind::String { start } => {
+                    set_at(&mut s.strings, v.vr, start.clone().unwrap_or_default())
+                }
+            }
+        }
+        s
+    }
+
+    /// Number of values of a base type.
+    pub fn len(&self, base: BaseType) -> usize {
+        match base {
+            BaseType::Real => self.reals.len(),
+            BaseType::Integer => self.integers.len(),
+            BaseType::Boolean => self.booleans.len(),
+            BaseType::String => self.strings.len(),
+        }
+    }
+
+    /// The values of a Real array.
+    pub fn reals(&self, a: RealArray) -> &[f64] {
+        &self.reals[a.first as usize..(a.first + a.len) as usize]
+    }
+
+    /// The values of a Real array, mutable.
+    pub fn reals_mut(&mut self, a: RealArray) -> &mut [f64] {
+        &mut self.reals[a.first as usize..(a.first + a.len) as usize]
+    }
+
+    /// All Real values, in value-reference order.
+    pub fn all_reals(&self) -> &[f64] {
+        &self.reals
+    }
+    /// All Integer values.
+    pub fn all_integers(&self) -> &[i32] {
+        &self.integers
+    }
+    /// All Boolean values.
+    pub fn all_booleans(&self) -> &[bool] {
+        &self.booleans
+    }
+    /// All String values.
+    pub fn all_strings(&self) -> &[String] {
+        &self.strings
+    }
+}
+
+fn set_at<T: Default + Clone>(v: &mut Vec<T>, i: u32, x: T) {
+    let i = i as usize;
+    if v.len() <= i {
+        v.resize(i + 1, T::default());
+    }
+    v[i] = x;
+}
+
+impl Index<Real> for Store {
+    type Output = f64;
+    fn index(&self, r: Real) -> &f64 {
+        &self.reals[r.0 as usize]
+    }
+}
+impl IndexMut<Real> for Store {
+    fn index_mut(&mut self, r: Real) -> &mut f64 {
+        &mut self.reals[r.0 as usize]
+    }
+}
+impl Index<Integer> for Store {
+    type Output = i32;
+    fn index(&self, r: Integer) -> &i32 {
+        &self.integers[r.0 as usize]
+    }
+}
+impl IndexMut<Integer> for Store {
+    fn index_mut(&mut self, r: Integer) -> &mut i32 {
+        &mut self.integers[r.0 as usize]
+    }
+}
+impl Index<Boolean> for Store {
+    type Output = bool;
+    fn index(&self, r: Boolean) -> &bool {
+        &self.booleans[r.0 as usize]
+    }
+}
+impl IndexMut<Boolean> for Store {
+    fn index_mut(&mut self, r: Boolean) -> &mut bool {
+        &mut self.booleans[r.0 as usize]
+    }
+}
+impl Index<Str> for Store {
+    type Output = String;
+    fn index(&self, r: Str) -> &String {
+        &self.strings[r.0 as usize]
+    }
+}
+impl IndexMut<Str> for Store {
+    fn index_mut(&mut self, r: Str) -> &mut String {
+        &mut self.strings[r.0 as usize]
+    }
+}

@@ -1,0 +1,1 @@
+//! Plant models (to be written).
