@@ -1,1 +1,100 @@
-//! (to be written)
+//! A model's interface: its [`ModelMeta`] and its declared variables, gathered and checked once.
+
+use crate::model::{Model, ModelMeta};
+use crate::variables::{BaseType, Causality, Declarer, VarRef, Variable};
+
+/// Everything the C ABI and the XML writer need to know about a model, besides its code.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Interface {
+    /// Identifier, description, experiment, documentation, resources.
+    pub meta: ModelMeta,
+    /// Variables in declaration order (the order of `ModelVariables`; XML index = position + 1).
+    pub variables: Vec<Variable>,
+    /// For each base type (Real, Integer, Boolean, String), value reference -> position in
+    /// `variables`.
+    by_vr: [Vec<usize>; 4],
+}
+
+fn slot(b: BaseType) -> usize {
+    match b {
+        BaseType::Real => 0,
+        BaseType::Integer => 1,
+        BaseType::Boolean => 2,
+        BaseType::String => 3,
+    }
+}
+
+impl Interface {
+    /// Declare the variables of `M` and gather its interface, with the handles `M` uses.
+    ///
+    /// Panics if the declarations break a rule of the standard (a dependency on a variable
+    /// that is not an input, a duplicate name): that is a programming error in the model,
+    /// caught by the model's own unit tests and by the XML check, never at run time in a host.
+    pub fn of<M: Model>() -> (Interface, M::Vars) {
+        let mut d = Declarer::new();
+        let vars = M::declare(&mut d);
+        let iface = Interface::new(M::meta(), d.into_variables());
+        (iface, vars)
+    }
+
+    /// Gather an interface from explicit parts (see [`Interface::of`]).
+    pub fn new(meta: ModelMeta, variables: Vec<Variable>) -> Interface {
+        let mut by_vr: [Vec<usize>; 4] = Default::default();
+        for (i, v) in variables.iter().enumerate() {
+            let s = slot(v.base_type());
+            let vr = v.vr as usize;
+            if by_vr[s].len() <= vr {
+                by_vr[s].resize(vr + 1, usize::MAX);
+            }
+            by_vr[s][vr] = i;
+        }
+        let iface = Interface { meta, variables, by_vr };
+        for v in &iface.variables {
+            for dep in &v.depends_on {
+                let d = iface
+                    .lookup(*dep)
+                    .unwrap_or_else(|| panic!("{}: dependency on unknown {:?}", v.name, dep));
+                assert!(
+                    d.causality == Causality::Input,
+                    "{}: output dependencies must be inputs, {} is not",
+                    v.name,
+                    d.name
+                );
+            }
+            if let Some(deps) = &v.initial_depends_on {
+                for dep in deps {
+                    assert!(
+                        iface.lookup(*dep).is_some(),
+                        "{}: initial dependency on unknown {:?}",
+                        v.name,
+                        dep
+                    );
+                }
+            }
+        }
+        iface
+    }
+
+    /// The variable with this base type and value reference.
+    pub fn lookup(&self, r: VarRef) -> Option<&Variable> {
+        self.by_vr[slot(r.base)]
+            .get(r.vr as usize)
+            .filter(|&&i| i != usize::MAX)
+            .map(|&i| &self.variables[i])
+    }
+
+    /// Position (0-based) of a variable in `ModelVariables`; the XML index is this + 1.
+    pub fn position(&self, r: VarRef) -> Option<usize> {
+        self.by_vr[slot(r.base)].get(r.vr as usize).copied().filter(|&i| i != usize::MAX)
+    }
+
+    /// The variable with this name.
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// Number of variables of a base type.
+    pub fn count(&self, base: BaseType) -> usize {
+        self.by_vr[slot(base)].len()
+    }
+}
