@@ -24,6 +24,7 @@ pub mod instance;
 pub mod interface;
 pub mod model;
 pub mod store;
+pub mod testing;
 pub mod variables;
 pub mod xml;
 

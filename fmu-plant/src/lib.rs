@@ -1,1 +1,14 @@
-//! Plant models (to be written).
+//! Plant models of Liu, *Advanced Sliding Mode Control for Mechanical Systems*, Ch. 9, as
+//! FMI 2.0 co-simulation models (safe Rust, exported by `fmi2-export`).
+//!
+//! - [`inverted_pendulum`]: SPEC A.1, the plant of 9.1, 9.3 and 9.5;
+//! - [`ode`]: the fixed-step integrators the models use over a communication step.
+//!
+//! The dynamics are public so that model-based controllers use the same equations.
+#![deny(missing_docs)]
+#![deny(unsafe_code)]
+
+pub mod inverted_pendulum;
+pub mod ode;
+
+pub use inverted_pendulum::InvertedPendulum;

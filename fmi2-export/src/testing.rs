@@ -1,0 +1,138 @@
+//! Driving a [`Model`] directly from Rust, without the C ABI: for model unit tests and for
+//! monolithic reference simulations that share the models' equations.
+//!
+//! [`Runner`] follows the same call order as the export layer (declare, new, set parameters,
+//! initialize, outputs; then do_step and outputs per step) but checks nothing of the FMI state
+//! machine: that is the ABI's job and is tested there.
+
+use crate::interface::Interface;
+use crate::model::{Context, LogLevel, Model, ModelResult};
+use crate::store::Store;
+use crate::variables::{BaseType, VarKind, VarRef};
+use std::path::{Path, PathBuf};
+
+/// A [`Context`] that records every message.
+#[derive(Debug, Default, Clone)]
+pub struct TestContext {
+    /// Instance name reported to the model.
+    pub instance_name: String,
+    /// Resource folder reported to the model.
+    pub resource_dir: Option<PathBuf>,
+    /// Every message logged: (level, category, text).
+    pub messages: Vec<(LogLevel, String, String)>,
+}
+
+impl Context for TestContext {
+    fn instance_name(&self) -> &str {
+        &self.instance_name
+    }
+    fn resource_dir(&self) -> Option<&Path> {
+        self.resource_dir.as_deref()
+    }
+    fn log(&mut self, level: LogLevel, category: &str, message: &str) {
+        self.messages.push((level, category.to_string(), message.to_string()));
+    }
+}
+
+/// One model instance driven directly.
+pub struct Runner<M: Model> {
+    /// The model's interface.
+    pub interface: Interface,
+    /// The model's variable handles.
+    pub vars: M::Vars,
+    /// The model.
+    pub model: M,
+    /// The values.
+    pub store: Store,
+    /// The context passed to every call.
+    pub ctx: TestContext,
+    /// Current time, s.
+    pub time: f64,
+}
+
+impl<M: Model> Runner<M> {
+    /// Declare and create the model, with its resources at `resource_dir` if given.
+    pub fn new(resource_dir: Option<PathBuf>) -> ModelResult<Self> {
+        let (interface, vars) = Interface::of::<M>();
+        let store = Store::from_start_values(&interface.variables);
+        let mut ctx = TestContext {
+            instance_name: "test".into(),
+            resource_dir,
+            messages: Vec::new(),
+        };
+        let model = M::new(vars, &mut ctx)?;
+        Ok(Runner { interface, vars, model, store, ctx, time: 0.0 })
+    }
+
+    fn var(&self, name: &str) -> VarRef {
+        self.interface
+            .by_name(name)
+            .unwrap_or_else(|| panic!("{} has no variable {name}", self.interface.meta.model_identifier))
+            .var_ref()
+    }
+
+    /// Set a Real variable by name.
+    pub fn set_real(&mut self, name: &str, value: f64) {
+        let r = self.var(name);
+        assert_eq!(r.base, BaseType::Real, "{name} is not a Real");
+        self.store.reals[r.vr as usize] = value;
+    }
+
+    /// Set an Integer variable by name.
+    pub fn set_integer(&mut self, name: &str, value: i32) {
+        let r = self.var(name);
+        assert_eq!(r.base, BaseType::Integer, "{name} is not an Integer");
+        self.store.integers[r.vr as usize] = value;
+    }
+
+    /// Set a String variable by name.
+    pub fn set_string(&mut self, name: &str, value: &str) {
+        let r = self.var(name);
+        assert_eq!(r.base, BaseType::String, "{name} is not a String");
+        self.store.strings[r.vr as usize] = value.to_string();
+    }
+
+    /// Read a Real variable by name.
+    pub fn real(&self, name: &str) -> f64 {
+        let r = self.var(name);
+        assert_eq!(r.base, BaseType::Real, "{name} is not a Real");
+        self.store.reals[r.vr as usize]
+    }
+
+    /// Initialize at `t0` and compute the outputs.
+    pub fn initialize(&mut self, t0: f64) -> ModelResult {
+        self.time = t0;
+        self.model.initialize(t0, &mut self.store, &mut self.ctx)?;
+        self.model.outputs(t0, &mut self.store, &mut self.ctx)
+    }
+
+    /// Recompute the outputs after inputs changed.
+    pub fn outputs(&mut self) -> ModelResult {
+        self.model.outputs(self.time, &mut self.store, &mut self.ctx)
+    }
+
+    /// Step over `h` and compute the outputs at the new time.
+    pub fn step(&mut self, h: f64) -> ModelResult {
+        self.model.do_step(self.time, h, &mut self.store, &mut self.ctx)?;
+        self.time += h;
+        self.model.outputs(self.time, &mut self.store, &mut self.ctx)
+    }
+
+    /// Names of the outputs, in declaration order.
+    pub fn output_names(&self) -> Vec<String> {
+        self.interface
+            .variables
+            .iter()
+            .filter(|v| v.causality == crate::Causality::Output)
+            .map(|v| v.name.clone())
+            .collect()
+    }
+
+    /// The start value of a Real variable (as declared).
+    pub fn declared_start(&self, name: &str) -> Option<f64> {
+        match self.interface.by_name(name)?.kind {
+            VarKind::Real { start, .. } => start,
+            _ => None,
+        }
+    }
+}
