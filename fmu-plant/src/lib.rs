@@ -2,6 +2,7 @@
 //! FMI 2.0 co-simulation models (safe Rust, exported by `fmi2-export`).
 //!
 //! - [`inverted_pendulum`]: SPEC A.1, the plant of 9.1, 9.3 and 9.5;
+//! - [`servo`]: SPEC 2.1, the servo plant of 9.2;
 //! - [`ode`]: the fixed-step integrators the models use over a communication step.
 //!
 //! The dynamics are public so that model-based controllers use the same equations.
@@ -10,5 +11,7 @@
 
 pub mod inverted_pendulum;
 pub mod ode;
+pub mod servo;
 
 pub use inverted_pendulum::InvertedPendulum;
+pub use servo::ServoPlant;
