@@ -113,9 +113,23 @@ impl<M: Model> Runner<M> {
 
     /// Step over `h` and compute the outputs at the new time.
     pub fn step(&mut self, h: f64) -> ModelResult {
+        self.step_to(self.time + h)
+    }
+
+    /// Step from the current time to `t_next` and compute the outputs there.
+    pub fn step_to(&mut self, t_next: f64) -> ModelResult {
+        let h = t_next - self.time;
         self.model.do_step(self.time, h, &mut self.store, &mut self.ctx)?;
-        self.time += h;
+        self.time = t_next;
         self.model.outputs(self.time, &mut self.store, &mut self.ctx)
+    }
+
+    /// Copy the named Real variables of `from` into this runner: `(from_name, to_name)` pairs.
+    pub fn take_reals<O: Model>(&mut self, from: &Runner<O>, links: &[(&str, &str)]) {
+        for (src, dst) in links {
+            let v = from.real(src);
+            self.set_real(dst, v);
+        }
     }
 
     /// Names of the outputs, in declaration order.
@@ -135,4 +149,40 @@ impl<M: Model> Runner<M> {
             _ => None,
         }
     }
+}
+
+/// Run a plant and a controller in closed loop from 0 to `stop` with communication step `h`,
+/// coupled as SPEC section 6 says reproduces the book: at each point t_k = k h, the plant's
+/// outputs go to the controller (`measured` links, plant name -> controller name), the
+/// controller's outputs are computed from them and go to the plant (`actuated` links), the
+/// point is recorded, then both models step over [t_k, t_k + h] with their inputs held.
+///
+/// Both runners must be created and parameterised; this initializes them at t = 0.
+pub fn run_loop<P: Model, C: Model>(
+    plant: &mut Runner<P>,
+    ctrl: &mut Runner<C>,
+    measured: &[(&str, &str)],
+    actuated: &[(&str, &str)],
+    h: f64,
+    stop: f64,
+    mut record: impl FnMut(f64, &Runner<P>, &Runner<C>),
+) -> ModelResult {
+    plant.initialize(0.0)?;
+    ctrl.initialize(0.0)?;
+    let n = (stop / h).round() as u64;
+    for k in 0..=n {
+        let t = k as f64 * h;
+        ctrl.take_reals(plant, measured);
+        ctrl.outputs()?;
+        plant.take_reals(ctrl, actuated);
+        plant.outputs()?;
+        record(t, plant, ctrl);
+        if k == n {
+            break;
+        }
+        let t_next = (k + 1) as f64 * h;
+        plant.step_to(t_next)?;
+        ctrl.step_to(t_next)?;
+    }
+    Ok(())
 }
