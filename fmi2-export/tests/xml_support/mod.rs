@@ -2,6 +2,8 @@
 //! with and without dependencies, locals, a calculated parameter, an array, every base type.
 #![allow(dead_code)]
 
+pub mod dom;
+
 use fmi2_export::interface::Interface;
 use fmi2_export::{
     Context, DefaultExperiment, Documentation, Model, ModelMeta, ModelResult,
