@@ -85,6 +85,13 @@ impl<M: Model> Runner<M> {
         self.store.integers[r.vr as usize] = value;
     }
 
+    /// Set a Boolean variable by name.
+    pub fn set_boolean(&mut self, name: &str, value: bool) {
+        let r = self.var(name);
+        assert_eq!(r.base, BaseType::Boolean, "{name} is not a Boolean");
+        self.store.booleans[r.vr as usize] = value;
+    }
+
     /// Set a String variable by name.
     pub fn set_string(&mut self, name: &str, value: &str) {
         let r = self.var(name);
