@@ -1,0 +1,369 @@
+//! Parameterised membership functions with the exact formulas of MATLAB's
+//! Fuzzy Logic Toolbox C core (`fis.c`), SPEC section A.2.
+//!
+//! Every formula is evaluated at the raw input: nothing is clipped to a
+//! variable's range. The degenerate parameter cases (for example `trimf` with
+//! `a == b`, or `smf` with `a >= b`) follow `fis.c` branch by branch, so a
+//! trapezoid whose shoulder coincides with its foot is 0 *outside* `[a, d]`
+//! (the 9.1 "N" set is 0 for `s < -1`).
+//!
+//! `fis.c` rejects some parameter sets (`trimf` with `a > b`, `gaussmf` with
+//! `sigma == 0`, ...); [`MembershipFunction::check`] reports those, and
+//! [`MembershipFunction::eval`] never panics on them (it returns whatever the
+//! formula gives, possibly NaN).
+
+use crate::error::FuzzyError;
+
+/// One parameterised membership function, named and parameterised as in
+/// MATLAB (`trimf [a b c]`, `gaussmf [sigma c]`, ...).
+#[derive(Debug, Clone, PartialEq)]
+pub enum MembershipFunction {
+    /// Triangle with feet `a`, `c` and peak `b` (`a <= b <= c`).
+    Trimf {
+        /// Left foot.
+        a: f64,
+        /// Peak.
+        b: f64,
+        /// Right foot.
+        c: f64,
+    },
+    /// Trapezoid with feet `a`, `d` and shoulders `b`, `c` (`a <= b <= c <= d`).
+    Trapmf {
+        /// Left foot.
+        a: f64,
+        /// Left shoulder.
+        b: f64,
+        /// Right shoulder.
+        c: f64,
+        /// Right foot.
+        d: f64,
+    },
+    /// Gaussian `exp(-((x-c)/sigma)^2 / 2)` (MATLAB `gaussmf [sigma c]`).
+    Gaussmf {
+        /// Standard deviation (non-zero).
+        sigma: f64,
+        /// Centre.
+        c: f64,
+    },
+    /// Two-sided Gaussian: left flank `gaussmf(sig1, c1)` for `x < c1`, right
+    /// flank `gaussmf(sig2, c2)` for `x > c2`, the product of both
+    /// (MATLAB `gauss2mf [sig1 c1 sig2 c2]`).
+    Gauss2mf {
+        /// Left standard deviation.
+        sig1: f64,
+        /// Left centre.
+        c1: f64,
+        /// Right standard deviation.
+        sig2: f64,
+        /// Right centre.
+        c2: f64,
+    },
+    /// Generalised bell `1 / (1 + ((x-c)/a)^(2b))` (MATLAB `gbellmf [a b c]`).
+    Gbellmf {
+        /// Half width (non-zero).
+        a: f64,
+        /// Slope exponent.
+        b: f64,
+        /// Centre.
+        c: f64,
+    },
+    /// Sigmoid `1 / (1 + exp(-a (x-c)))` (MATLAB `sigmf [a c]`).
+    Sigmf {
+        /// Slope (negative for a decreasing sigmoid).
+        a: f64,
+        /// Crossover point (value 0.5).
+        c: f64,
+    },
+    /// Absolute difference of two sigmoids `|sig(a1,c1) - sig(a2,c2)|`
+    /// (MATLAB `dsigmf [a1 c1 a2 c2]`).
+    Dsigmf {
+        /// First slope.
+        a1: f64,
+        /// First crossover.
+        c1: f64,
+        /// Second slope.
+        a2: f64,
+        /// Second crossover.
+        c2: f64,
+    },
+    /// Product of two sigmoids `sig(a1,c1) * sig(a2,c2)` (MATLAB `psigmf`).
+    Psigmf {
+        /// First slope.
+        a1: f64,
+        /// First crossover.
+        c1: f64,
+        /// Second slope.
+        a2: f64,
+        /// Second crossover.
+        c2: f64,
+    },
+    /// Z-shaped spline from 1 at `a` to 0 at `b` (MATLAB `zmf [a b]`).
+    Zmf {
+        /// End of the top (value 1).
+        a: f64,
+        /// Start of the bottom (value 0).
+        b: f64,
+    },
+    /// S-shaped spline from 0 at `a` to 1 at `b` (MATLAB `smf [a b]`).
+    Smf {
+        /// End of the bottom (value 0).
+        a: f64,
+        /// Start of the top (value 1).
+        b: f64,
+    },
+    /// Pi-shaped curve `smf(a, b) * zmf(c, d)` (MATLAB `pimf [a b c d]`).
+    Pimf {
+        /// Left foot.
+        a: f64,
+        /// Left shoulder.
+        b: f64,
+        /// Right shoulder.
+        c: f64,
+        /// Right foot.
+        d: f64,
+    },
+}
+
+/// `fis.c` `fisSigmoidMf`: `1 / (1 + exp(-a (x - c)))`.
+fn sigmoid(a: f64, c: f64, x: f64) -> f64 {
+    1.0 / (1.0 + (-a * (x - c)).exp())
+}
+
+/// `fis.c` `fisSMf`.
+fn s_curve(a: f64, b: f64, x: f64) -> f64 {
+    if a >= b {
+        return f64::from(u8::from(x >= (a + b) / 2.0));
+    }
+    if x <= a {
+        0.0
+    } else if x <= (a + b) / 2.0 {
+        let t = (x - a) / (b - a);
+        2.0 * (t * t)
+    } else if x <= b {
+        let t = (b - x) / (b - a);
+        1.0 - 2.0 * (t * t)
+    } else {
+        1.0
+    }
+}
+
+/// `fis.c` `fisZMf`.
+fn z_curve(a: f64, b: f64, x: f64) -> f64 {
+    if a >= b {
+        return f64::from(u8::from(x <= (a + b) / 2.0));
+    }
+    if x <= a {
+        1.0
+    } else if x <= (a + b) / 2.0 {
+        let t = (x - a) / (b - a);
+        1.0 - 2.0 * (t * t)
+    } else if x <= b {
+        let t = (b - x) / (b - a);
+        2.0 * (t * t)
+    } else {
+        0.0
+    }
+}
+
+/// `fis.c` `MIN` macro: `x < y ? x : y`.
+fn c_min(x: f64, y: f64) -> f64 {
+    if x < y { x } else { y }
+}
+
+/// `fis.c` `MAX` macro: `x > y ? x : y`.
+fn c_max(x: f64, y: f64) -> f64 {
+    if x > y { x } else { y }
+}
+
+/// 1.0 for true, 0.0 for false (the C comparison result used as a number).
+fn indicator(condition: bool) -> f64 {
+    f64::from(u8::from(condition))
+}
+
+impl MembershipFunction {
+    /// Degree of membership of `x` (same unit as the variable's range),
+    /// computed exactly as `fis.c` does. The result is in `[0, 1]` for every
+    /// parameter set that [`check`](Self::check) accepts and finite `x`.
+    pub fn eval(&self, x: f64) -> f64 {
+        match *self {
+            Self::Trimf { a, b, c } => {
+                if a == b && b == c {
+                    indicator(x == a)
+                } else if a == b {
+                    (c - x) / (c - b) * indicator(b <= x) * indicator(x <= c)
+                } else if b == c {
+                    (x - a) / (b - a) * indicator(a <= x) * indicator(x <= b)
+                } else {
+                    c_max(c_min((x - a) / (b - a), (c - x) / (c - b)), 0.0)
+                }
+            }
+            Self::Trapmf { a, b, c, d } => {
+                let mut y1 = 0.0;
+                if b <= x {
+                    y1 = 1.0;
+                } else if x < a {
+                    y1 = 0.0;
+                } else if a != b {
+                    y1 = (x - a) / (b - a);
+                }
+                let mut y2 = 0.0;
+                if x <= c {
+                    y2 = 1.0;
+                } else if d < x {
+                    y2 = 0.0;
+                } else if c != d {
+                    y2 = (d - x) / (d - c);
+                }
+                c_min(y1, y2)
+            }
+            Self::Gaussmf { sigma, c } => {
+                let t = (x - c) / sigma;
+                (-t * t / 2.0).exp()
+            }
+            Self::Gauss2mf { sig1, c1, sig2, c2 } => {
+                let left = if x >= c1 {
+                    1.0
+                } else {
+                    let t = (x - c1) / sig1;
+                    (-(t * t) / 2.0).exp()
+                };
+                let right = if x <= c2 {
+                    1.0
+                } else {
+                    let t = (x - c2) / sig2;
+                    (-(t * t) / 2.0).exp()
+                };
+                left * right
+            }
+            Self::Gbellmf { a, b, c } => {
+                let t = (x - c) / a;
+                let t2 = t * t;
+                if t2 == 0.0 && b == 0.0 {
+                    0.5
+                } else if t2 == 0.0 && b < 0.0 {
+                    0.0
+                } else {
+                    1.0 / (1.0 + t2.powf(b))
+                }
+            }
+            Self::Sigmf { a, c } => sigmoid(a, c, x),
+            Self::Dsigmf { a1, c1, a2, c2 } => (sigmoid(a1, c1, x) - sigmoid(a2, c2, x)).abs(),
+            Self::Psigmf { a1, c1, a2, c2 } => sigmoid(a1, c1, x) * sigmoid(a2, c2, x),
+            Self::Zmf { a, b } => z_curve(a, b, x),
+            Self::Smf { a, b } => s_curve(a, b, x),
+            Self::Pimf { a, b, c, d } => s_curve(a, b, x) * z_curve(c, d, x),
+        }
+    }
+
+    /// MATLAB's type name (`"trimf"`, `"gaussmf"`, ...), as written in `.fis` files.
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Self::Trimf { .. } => "trimf",
+            Self::Trapmf { .. } => "trapmf",
+            Self::Gaussmf { .. } => "gaussmf",
+            Self::Gauss2mf { .. } => "gauss2mf",
+            Self::Gbellmf { .. } => "gbellmf",
+            Self::Sigmf { .. } => "sigmf",
+            Self::Dsigmf { .. } => "dsigmf",
+            Self::Psigmf { .. } => "psigmf",
+            Self::Zmf { .. } => "zmf",
+            Self::Smf { .. } => "smf",
+            Self::Pimf { .. } => "pimf",
+        }
+    }
+
+    /// The parameters in MATLAB's order (the `[...]` of a `.fis` MF line).
+    pub fn params(&self) -> Vec<f64> {
+        match *self {
+            Self::Trimf { a, b, c } | Self::Gbellmf { a, b, c } => vec![a, b, c],
+            Self::Trapmf { a, b, c, d } | Self::Pimf { a, b, c, d } => vec![a, b, c, d],
+            Self::Gaussmf { sigma, c } => vec![sigma, c],
+            Self::Gauss2mf { sig1, c1, sig2, c2 } => vec![sig1, c1, sig2, c2],
+            Self::Sigmf { a, c } => vec![a, c],
+            Self::Dsigmf { a1, c1, a2, c2 } | Self::Psigmf { a1, c1, a2, c2 } => {
+                vec![a1, c1, a2, c2]
+            }
+            Self::Zmf { a, b } | Self::Smf { a, b } => vec![a, b],
+        }
+    }
+
+    /// Number of parameters MATLAB expects for a type name, or `None` for a
+    /// name that is not one of the eleven built-in input MF types.
+    pub fn param_count(type_name: &str) -> Option<usize> {
+        Some(match type_name {
+            "trimf" | "gbellmf" => 3,
+            "trapmf" | "gauss2mf" | "dsigmf" | "psigmf" | "pimf" => 4,
+            "gaussmf" | "sigmf" | "zmf" | "smf" => 2,
+            _ => return None,
+        })
+    }
+
+    /// Builds a function from MATLAB's type name and parameter list.
+    ///
+    /// Returns `None` when the name is unknown or the number of parameters is
+    /// wrong; it does not check the parameter values (see [`check`](Self::check)).
+    pub fn from_params(type_name: &str, p: &[f64]) -> Option<Self> {
+        if Self::param_count(type_name)? != p.len() {
+            return None;
+        }
+        Some(match type_name {
+            "trimf" => Self::Trimf { a: p[0], b: p[1], c: p[2] },
+            "trapmf" => Self::Trapmf { a: p[0], b: p[1], c: p[2], d: p[3] },
+            "gaussmf" => Self::Gaussmf { sigma: p[0], c: p[1] },
+            "gauss2mf" => Self::Gauss2mf { sig1: p[0], c1: p[1], sig2: p[2], c2: p[3] },
+            "gbellmf" => Self::Gbellmf { a: p[0], b: p[1], c: p[2] },
+            "sigmf" => Self::Sigmf { a: p[0], c: p[1] },
+            "dsigmf" => Self::Dsigmf { a1: p[0], c1: p[1], a2: p[2], c2: p[3] },
+            "psigmf" => Self::Psigmf { a1: p[0], c1: p[1], a2: p[2], c2: p[3] },
+            "zmf" => Self::Zmf { a: p[0], b: p[1] },
+            "smf" => Self::Smf { a: p[0], b: p[1] },
+            "pimf" => Self::Pimf { a: p[0], b: p[1], c: p[2], d: p[3] },
+            _ => return None,
+        })
+    }
+
+    /// Checks the parameters the way `fis.c` does before evaluating: no NaN,
+    /// ordered feet/peaks for `trimf` and `trapmf`, non-zero `sigma` for
+    /// `gaussmf`/`gauss2mf` and non-zero `a` for `gbellmf`.
+    /// Infinite values are allowed (MATLAB files use `-Inf` feet).
+    pub fn check(&self) -> Result<(), FuzzyError> {
+        let params = self.params();
+        let bad = |reason: &str| FuzzyError::InvalidMembership {
+            mf_type: self.type_name(),
+            params: params.clone(),
+            reason: reason.to_string(),
+        };
+        if params.iter().any(|p| p.is_nan()) {
+            return Err(bad("a parameter is NaN"));
+        }
+        match *self {
+            Self::Trimf { a, b, c } => {
+                if a > b || b > c {
+                    return Err(bad("trimf needs a <= b <= c"));
+                }
+            }
+            Self::Trapmf { a, b, c, d } => {
+                if a > b || b > c || c > d {
+                    return Err(bad("trapmf needs a <= b <= c <= d"));
+                }
+            }
+            Self::Gaussmf { sigma, .. } => {
+                if sigma == 0.0 {
+                    return Err(bad("gaussmf needs sigma != 0"));
+                }
+            }
+            Self::Gauss2mf { sig1, sig2, .. } => {
+                if sig1 == 0.0 || sig2 == 0.0 {
+                    return Err(bad("gauss2mf needs sig1 != 0 and sig2 != 0"));
+                }
+            }
+            Self::Gbellmf { a, .. } => {
+                if a == 0.0 {
+                    return Err(bad("gbellmf needs a != 0"));
+                }
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+}
