@@ -1,1 +1,32 @@
-//! Co-simulation master (to be written).
+//! A co-simulation master for FMI 2.0 Co-Simulation FMUs wired by SSP 1.0
+//! system files.
+//!
+//! Layers, bottom up:
+//! * [`fmi`]: load an FMU (unpack, parse `modelDescription.xml`, load the
+//!   shared library) and drive instances through a safe API; the only
+//!   `unsafe` code of the crate lives in its private `ffi` module;
+//! * [`ssp`]: read `SystemStructure.ssd` (folder, file or `.ssp` archive);
+//! * [`system`]: components and checked connections and parameters;
+//! * [`schedule`]: the propagation order from declared output dependencies,
+//!   and algebraic-loop detection;
+//! * [`master`]: initialization and fixed-step stepping (Gauss-Seidel or
+//!   Jacobi), with the exact call sequence documented there;
+//! * [`recorder`]: CSV output.
+//!
+//! The coupling that reproduces the book's Chapter 9 results is the default:
+//! Gauss-Seidel with H = 1 ms (SPEC §6).
+#![deny(missing_docs)]
+
+pub mod error;
+pub mod fmi;
+pub mod master;
+pub mod recorder;
+pub mod schedule;
+pub mod ssp;
+pub mod system;
+pub mod value;
+mod xml;
+
+pub use error::{Error, Result};
+pub use master::{Algorithm, RunOptions};
+pub use system::System;

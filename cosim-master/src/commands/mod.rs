@@ -1,0 +1,4 @@
+//! One module per subcommand of `cosim`.
+
+pub mod inspect;
+pub mod run;

@@ -1,0 +1,124 @@
+//! `cosim run`: simulate a system and write the results as CSV.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use cosim_master::fmi::LogLevel;
+use cosim_master::master::{self, Algorithm, RunOptions};
+use cosim_master::recorder::{self, CsvRecorder};
+use cosim_master::ssp::SystemStructure;
+use cosim_master::{Error, Result, System};
+
+/// Coupling of the FMUs at each communication point.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum AlgorithmArg {
+    /// Propagate outputs in dependency order after each step: a controller
+    /// sees the plant's outputs of the same instant (no delay). Default.
+    GaussSeidel,
+    /// Step all FMUs, then exchange all outputs: every connection is one step late (like libcosim).
+    Jacobi,
+}
+
+/// Arguments of `cosim run`.
+#[derive(Args, Debug)]
+#[command(after_help = "\
+EXAMPLES:
+  cosim run systems/9.1-fuzzy --output results/9.1-fuzzy.csv
+  cosim run systems/9.1-fuzzy/SystemStructure.ssd -p ctrl.eta=3 --stop 5 -o out.csv
+  cosim run system.ssp --record plant.theta,ctrl.u --decimate 10 -o out.csv
+
+CSV: first column `time` (s), then one column per recorded variable named
+<component>.<variable>; by default every output of every component.")]
+pub struct RunArgs {
+    /// The system: a SystemStructure.ssd file, a folder holding one, or a .ssp archive.
+    pub system: PathBuf,
+    /// Where to write the results (CSV).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Communication step size in seconds [default: from the system file's
+    /// osp:FixedStepAlgorithm or oms:FixedStepMaster annotation].
+    #[arg(long, value_name = "H")]
+    pub step: Option<f64>,
+    /// Stop time in seconds [default: stopTime of the system's DefaultExperiment].
+    #[arg(long, value_name = "T")]
+    pub stop: Option<f64>,
+    /// Start time in seconds [default: startTime of the DefaultExperiment, else 0].
+    #[arg(long, value_name = "T")]
+    pub start: Option<f64>,
+    /// How FMUs exchange values at each communication point.
+    #[arg(long, value_enum, default_value = "gauss-seidel")]
+    pub algorithm: AlgorithmArg,
+    /// Set a parameter before the run, overriding the system file. Repeatable.
+    #[arg(short = 'p', long = "parameter", value_name = "COMP.VAR=VALUE")]
+    pub parameters: Vec<String>,
+    /// Variables to record, comma-separated (any variable, also parameters and locals)
+    /// [default: every output of every component].
+    #[arg(long, value_name = "COMP.VAR,...", value_delimiter = ',')]
+    pub record: Vec<String>,
+    /// Record only every N-th communication point (the first is always recorded).
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub decimate: usize,
+    /// Echo every FMU log message to stderr (by default only warnings and errors).
+    #[arg(short, long)]
+    pub verbose: bool,
+    /// Echo no FMU log messages (errors still end the run with their messages).
+    #[arg(short, long, conflicts_with = "verbose")]
+    pub quiet: bool,
+}
+
+/// Runs `cosim run`.
+pub fn run(args: RunArgs) -> Result<()> {
+    let ssp = SystemStructure::load(&args.system)?;
+    let mut system = System::from_ssp(&ssp)?;
+    for p in &args.parameters {
+        system.override_parameter(p)?;
+    }
+    let step = match args.step {
+        Some(h) => h,
+        None => ssp
+            .experiment
+            .step_size()
+            .map_err(Error::Config)?
+            .ok_or_else(|| {
+                Error::Config(format!(
+                    "{} gives no step size (no osp:FixedStepAlgorithm or oms:FixedStepMaster annotation): pass --step",
+                    ssp.path.display()
+                ))
+            })?,
+    };
+    let stop = args.stop.or(ssp.experiment.stop_time).ok_or_else(|| {
+        Error::Config(format!(
+            "{} gives no stopTime in ssd:DefaultExperiment: pass --stop",
+            ssp.path.display()
+        ))
+    })?;
+    let start = args.start.or(ssp.experiment.start_time).unwrap_or(0.0);
+    if args.decimate == 0 {
+        return Err(Error::Config("--decimate must be at least 1".into()));
+    }
+    let columns = if args.record.is_empty() {
+        recorder::default_columns(&system)
+    } else {
+        recorder::parse_columns(&system, &args.record)?
+    };
+    let options = RunOptions {
+        start,
+        stop,
+        step,
+        algorithm: match args.algorithm {
+            AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
+            AlgorithmArg::Jacobi => Algorithm::Jacobi,
+        },
+        decimate: args.decimate,
+        log_level: if args.verbose {
+            LogLevel::All
+        } else if args.quiet {
+            LogLevel::Quiet
+        } else {
+            LogLevel::Warnings
+        },
+    };
+    let mut csv = CsvRecorder::create(&args.output, &system, &columns)?;
+    master::run(&system, &options, &columns, &mut csv)?;
+    csv.finish()
+}

@@ -1,0 +1,42 @@
+//! `cosim`: run SSP systems of FMI 2.0 Co-Simulation FMUs, inspect FMUs.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod commands;
+
+/// Co-simulation master for FMI 2.0 Co-Simulation FMUs.
+///
+/// A system is an SSP 1.0 file (SystemStructure.ssd, a folder holding one,
+/// or a .ssp archive) that lists FMU components, their parameter values and
+/// the connections from outputs to inputs.
+#[derive(Parser)]
+#[command(name = "cosim", version, about, long_about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Simulate a system with a fixed communication step and write a CSV file.
+    Run(commands::run::RunArgs),
+    /// Print an FMU's variables, capabilities and output dependencies.
+    Inspect(commands::inspect::InspectArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Run(args) => commands::run::run(args),
+        Command::Inspect(args) => commands::inspect::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,275 @@
+//! Fixed-step co-simulation of a [`System`]: initialization, stepping with
+//! Gauss-Seidel or Jacobi coupling, and observation of chosen variables.
+//!
+//! # The exact sequence of FMI calls
+//!
+//! With components `C_1..C_n` in system-file order, connections in the
+//! propagation order `P` of [`System::propagation_order`], communication
+//! points `t_k = t0 + k*H` for `k < N` and `t_N = stop` (N = number of steps,
+//! see [`time_grid`]):
+//!
+//! 1. for each `C_i`: `fmi2Instantiate(name, fmi2CoSimulation, guid,
+//!    resources URI, visible=false, loggingOn=true)`;
+//! 2. for each `C_i`: `fmi2SetupExperiment(toleranceDefined=false, 0, t0,
+//!    stopTimeDefined=true, stop)`;
+//! 3. for each `C_i`: its SSP parameter bindings in file order, then the
+//!    command-line overrides in command-line order, each one
+//!    `fmi2Set<Type>` call with one value reference;
+//! 4. for each `C_i`: `fmi2EnterInitializationMode`;
+//! 5. propagate: for each connection in `P`: `v = fmi2Get<T>(start)`,
+//!    `fmi2Set<T>(end, v)`;
+//! 6. for each `C_i`: `fmi2ExitInitializationMode`;
+//! 7. propagate again (as 5); observe at `t0`;
+//! 8. for k = 0..N-1:
+//!    * Gauss-Seidel: for each `C_i`: `fmi2DoStep(t_k, t_{k+1} - t_k,
+//!      noSetFMUStatePriorToCurrentPoint=true)`; then propagate (as 5), so an
+//!      output is read only after the inputs it depends on were set at
+//!      `t_{k+1}`; observe at `t_{k+1}`.
+//!    * Jacobi: for each `C_i`: `fmi2DoStep` as above; observe at `t_{k+1}`;
+//!      then read every connection's start (in `P` order) and only then set
+//!      every end. Each connection is one step late, as in libcosim.
+//! 9. for each `C_i`: `fmi2Terminate`, then `fmi2FreeInstance`.
+//!
+//! Observation reads the observed variables in the order given, one
+//! `fmi2Get<T>` each, and only at points with `k % decimate == 0`.
+
+use crate::error::{Error, Result};
+use crate::fmi::{Instance, LogLevel};
+use crate::system::{Port, System};
+use crate::value::Value;
+
+/// How outputs are exchanged at a communication point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Algorithm {
+    /// Outputs are propagated in dependency order after every step, so a
+    /// direct-feedthrough output sees inputs of the same instant (SPEC §6).
+    #[default]
+    GaussSeidel,
+    /// All FMUs step, then all outputs are read, then all inputs set: every
+    /// connection is delayed by one step (libcosim's coupling).
+    Jacobi,
+}
+
+/// Times (seconds) and coupling of a run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunOptions {
+    /// Start time t0.
+    pub start: f64,
+    /// Stop time; the last step ends exactly here.
+    pub stop: f64,
+    /// Communication step H.
+    pub step: f64,
+    /// Coupling.
+    pub algorithm: Algorithm,
+    /// Observe every `decimate`-th communication point (1 = every point).
+    pub decimate: usize,
+    /// FMU log messages echoed to stderr.
+    pub log_level: LogLevel,
+}
+
+/// Receives observed values.
+pub trait Observer {
+    /// Called at each observed communication point with the values of the
+    /// observed variables, in the order they were requested.
+    fn observe(&mut self, time: f64, values: &[Value]) -> Result<()>;
+}
+
+/// Keeps every observation in memory.
+#[derive(Debug, Default, Clone)]
+pub struct MemoryObserver {
+    /// Observation times (s).
+    pub times: Vec<f64>,
+    /// One row of values per time.
+    pub rows: Vec<Vec<Value>>,
+}
+
+impl Observer for MemoryObserver {
+    fn observe(&mut self, time: f64, values: &[Value]) -> Result<()> {
+        self.times.push(time);
+        self.rows.push(values.to_vec());
+        Ok(())
+    }
+}
+
+/// The communication points `t_0..t_N`, computed by multiplication
+/// (`t_k = start + k*step`), with the last point exactly `stop`.
+///
+/// N is `(stop-start)/step` rounded when it is within 1e-9 of an integer, and
+/// rounded up otherwise (the last step is then shorter than `step`).
+pub fn time_grid(start: f64, stop: f64, step: f64) -> Result<Vec<f64>> {
+    if !(step > 0.0 && step.is_finite()) {
+        return Err(Error::Config(format!("the step size must be a positive number, not {step}")));
+    }
+    if !(stop > start) || !start.is_finite() || !stop.is_finite() {
+        return Err(Error::Config(format!(
+            "the stop time ({stop}) must be after the start time ({start})"
+        )));
+    }
+    let ratio = (stop - start) / step;
+    let n = if (ratio - ratio.round()).abs() <= 1e-9 * ratio.max(1.0) {
+        ratio.round()
+    } else {
+        ratio.ceil()
+    };
+    if n > 1e9 {
+        return Err(Error::Config(format!(
+            "{n} steps of {step} s from {start} to {stop} s is too many"
+        )));
+    }
+    let n = (n as usize).max(1);
+    let mut grid: Vec<f64> = (0..n).map(|k| start + k as f64 * step).collect();
+    grid.push(stop);
+    Ok(grid)
+}
+
+/// Runs `system` with `options`, observing `observed` variables.
+///
+/// `order` defaults to [`System::propagation_order`] (Jacobi needs no order
+/// for stepping but still uses it during initialization).
+pub fn run(system: &System, options: &RunOptions, observed: &[Port], observer: &mut dyn Observer) -> Result<()> {
+    let order = match (options.algorithm, system.propagation_order()) {
+        (_, Ok(order)) => order,
+        // Jacobi breaks loops while stepping, but initialization still
+        // needs an order; fall back to file order (libcosim does one pass).
+        (Algorithm::Jacobi, Err(_)) => (0..system.links.len()).collect(),
+        (Algorithm::GaussSeidel, Err(e)) => return Err(e),
+    };
+    let decimate = options.decimate.max(1);
+    let grid = time_grid(options.start, options.stop, options.step)?;
+    let mut instances = Vec::with_capacity(system.components.len());
+    for c in &system.components {
+        instances.push(c.fmu.instantiate(&c.name, options.log_level)?);
+    }
+    for inst in &mut instances {
+        inst.setup_experiment(None, options.start, Some(options.stop))?;
+    }
+    for (c, inst) in system.components.iter().zip(&mut instances) {
+        let md = c.fmu.description();
+        for p in &c.parameters {
+            inst.set(&md.variables[p.variable], &p.value).map_err(|e| {
+                annotate(e, &format!("setting {}.{} from {}", c.name, md.variables[p.variable].name, p.origin))
+            })?;
+        }
+    }
+    for inst in &mut instances {
+        inst.enter_initialization_mode()?;
+    }
+    propagate(system, &mut instances, &order)?;
+    for inst in &mut instances {
+        inst.exit_initialization_mode()?;
+    }
+    propagate(system, &mut instances, &order)?;
+    let mut values = Vec::with_capacity(observed.len());
+    observe(system, &mut instances, observed, &mut values)?;
+    observer.observe(grid[0], &values)?;
+
+    let mut pending: Vec<Value> = Vec::with_capacity(system.links.len());
+    for k in 0..grid.len() - 1 {
+        let (t, t_next) = (grid[k], grid[k + 1]);
+        for inst in &mut instances {
+            inst.do_step(t, t_next - t)?;
+        }
+        let record = (k + 1) % decimate == 0;
+        match options.algorithm {
+            Algorithm::GaussSeidel => {
+                propagate(system, &mut instances, &order)?;
+                if record {
+                    observe(system, &mut instances, observed, &mut values)?;
+                    observer.observe(t_next, &values)?;
+                }
+            }
+            Algorithm::Jacobi => {
+                if record {
+                    observe(system, &mut instances, observed, &mut values)?;
+                    observer.observe(t_next, &values)?;
+                }
+                pending.clear();
+                for &l in &order {
+                    let link = system.links[l];
+                    pending.push(get(system, &mut instances, link.from)?);
+                }
+                for (&l, v) in order.iter().zip(&pending) {
+                    let link = system.links[l];
+                    set(system, &mut instances, link.to, v)?;
+                }
+            }
+        }
+    }
+    for inst in &mut instances {
+        inst.terminate()?;
+    }
+    Ok(())
+}
+
+fn annotate(e: Error, context: &str) -> Error {
+    match e {
+        Error::Fmi { instance, fmu, call, status, log } => Error::Fmi {
+            instance,
+            fmu,
+            call: format!("{call} ({context})"),
+            status,
+            log,
+        },
+        Error::Config(m) => Error::Config(format!("{context}: {m}")),
+        other => other,
+    }
+}
+
+fn get(system: &System, instances: &mut [Instance], port: Port) -> Result<Value> {
+    instances[port.component].get(system.variable(port))
+}
+
+fn set(system: &System, instances: &mut [Instance], port: Port, value: &Value) -> Result<()> {
+    instances[port.component].set(system.variable(port), value)
+}
+
+fn propagate(system: &System, instances: &mut [Instance], order: &[usize]) -> Result<()> {
+    for &l in order {
+        let link = system.links[l];
+        let v = get(system, instances, link.from)?;
+        set(system, instances, link.to, &v)?;
+    }
+    Ok(())
+}
+
+fn observe(system: &System, instances: &mut [Instance], observed: &[Port], out: &mut Vec<Value>) -> Result<()> {
+    out.clear();
+    for &p in observed {
+        out.push(get(system, instances, p)?);
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_is_multiplied_not_accumulated_and_ends_at_stop() {
+        let g = time_grid(0.0, 10.0, 0.001).unwrap();
+        assert_eq!(g.len(), 10001);
+        assert_eq!(g[0], 0.0);
+        assert_eq!(g[1234], 1234.0 * 0.001);
+        assert_eq!(*g.last().unwrap(), 10.0);
+        // Accumulation would drift by many ulps over 10000 steps.
+        let mut acc = 0.0f64;
+        for _ in 0..7000 {
+            acc += 0.001;
+        }
+        assert_ne!(acc, g[7000]);
+        assert_eq!(g[7000], 7.0);
+    }
+
+    #[test]
+    fn grid_with_a_short_last_step() {
+        let g = time_grid(0.0, 1.0, 0.3).unwrap();
+        assert_eq!(g, vec![0.0, 0.3, 0.6, 0.8999999999999999, 1.0]);
+    }
+
+    #[test]
+    fn grid_rejects_nonsense() {
+        assert!(time_grid(0.0, 1.0, 0.0).is_err());
+        assert!(time_grid(1.0, 1.0, 0.1).is_err());
+        assert!(time_grid(0.0, 1.0, f64::NAN).is_err());
+    }
+}

@@ -1,0 +1,86 @@
+//! Writing observations to CSV.
+//!
+//! Format: a header row `time,<component>.<variable>,...`, then one row per
+//! observed communication point. Reals are written with Rust's `{}` for f64
+//! (the shortest text that parses back to the same number), Integers as
+//! integers, Booleans as `1`/`0`, Strings as text (quoted when needed).
+
+use std::path::{Path, PathBuf};
+
+use crate::error::{Error, Result};
+use crate::master::Observer;
+use crate::system::{Port, System};
+use crate::value::Value;
+
+/// Which variables to record: every output of every component, components in
+/// system-file order and outputs in their modelDescription order.
+pub fn default_columns(system: &System) -> Vec<Port> {
+    let mut ports = Vec::new();
+    for (ci, c) in system.components.iter().enumerate() {
+        for v in c.fmu.description().output_indices() {
+            ports.push(Port {
+                component: ci,
+                variable: v,
+            });
+        }
+    }
+    ports
+}
+
+/// Parses a `--record` list: `comp.var,comp.var,...` (any variable).
+pub fn parse_columns(system: &System, list: &[String]) -> Result<Vec<Port>> {
+    list.iter()
+        .flat_map(|s| s.split(','))
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(|s| system.port_by_path(s))
+        .collect()
+}
+
+/// An [`Observer`] that writes a CSV file.
+pub struct CsvRecorder {
+    writer: csv::Writer<std::fs::File>,
+    path: PathBuf,
+    row: Vec<String>,
+}
+
+impl CsvRecorder {
+    /// Creates `path` and writes the header for `columns`.
+    pub fn create(path: &Path, system: &System, columns: &[Port]) -> Result<Self> {
+        if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+            std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
+        }
+        let file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
+        let mut writer = csv::Writer::from_writer(file);
+        let mut header = vec!["time".to_string()];
+        header.extend(columns.iter().map(|&p| system.port_name(p)));
+        writer.write_record(&header).map_err(|source| Error::Csv {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Ok(CsvRecorder {
+            writer,
+            path: path.to_path_buf(),
+            row: Vec::with_capacity(header.len()),
+        })
+    }
+
+    /// Flushes the file.
+    pub fn finish(mut self) -> Result<()> {
+        self.writer
+            .flush()
+            .map_err(|e| Error::io(&self.path, e))
+    }
+}
+
+impl Observer for CsvRecorder {
+    fn observe(&mut self, time: f64, values: &[Value]) -> Result<()> {
+        self.row.clear();
+        self.row.push(format!("{time}"));
+        self.row.extend(values.iter().map(|v| v.to_string()));
+        self.writer.write_record(&self.row).map_err(|source| Error::Csv {
+            path: self.path.clone(),
+            source,
+        })
+    }
+}
