@@ -1,0 +1,52 @@
+//! Errors of the packager, each with what to do about it.
+
+use std::path::PathBuf;
+
+/// What can go wrong while writing, checking or packaging.
+#[derive(Debug, thiserror::Error)]
+pub enum PackagerError {
+    /// The model's declarations break a rule of FMI 2.0.
+    #[error(transparent)]
+    Interface(#[from] fmi2_export::xml::InvalidInterface),
+    /// The compiled model binary is not where cargo puts it.
+    #[error("{}: not found; build it with `{build}` (or run scripts/build-fmus)", path.display())]
+    MissingBinary {
+        /// The expected `.so`.
+        path: PathBuf,
+        /// The cargo command that builds it.
+        build: String,
+    },
+    /// A file could not be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file involved.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// Writing a zip archive failed.
+    #[error("{}: {source}", path.display())]
+    Zip {
+        /// The archive.
+        path: PathBuf,
+        /// The zip error.
+        source: zip::result::ZipError,
+    },
+    /// A system structure file is malformed or references something missing.
+    #[error("{}: {reason}", path.display())]
+    System {
+        /// The `.ssd` file.
+        path: PathBuf,
+        /// What is wrong.
+        reason: String,
+    },
+    /// Registry entries share a model identifier or a lib name.
+    #[error("registry: {0}")]
+    Registry(String),
+}
+
+/// Attach a path to an I/O error.
+pub(crate) fn io(path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> PackagerError {
+    let path = path.into();
+    move |source| PackagerError::Io { path, source }
+}

@@ -1,0 +1,158 @@
+//! FMU and SSP archives: contents, order, determinism, and the errors a user meets.
+
+use fmu_packager::archive::{write_zip, Member};
+use fmu_packager::{fmu, models, ssp, xml_files, Entry, PackagerError};
+use std::io::Read;
+use std::path::Path;
+
+fn first_model() -> Entry {
+    *models().first().expect("the registry lists at least one model")
+}
+
+/// A lib dir holding a stand-in binary (packaging never looks inside it).
+fn fake_lib_dir(e: &Entry) -> tempfile::TempDir {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(d.path().join(e.so_file_name()), b"\x7fELF stand-in").unwrap();
+    d
+}
+
+fn read_zip(path: &Path) -> Vec<(String, Vec<u8>)> {
+    let f = std::fs::File::open(path).unwrap();
+    let mut z = zip::ZipArchive::new(f).unwrap();
+    (0..z.len())
+        .map(|i| {
+            let mut m = z.by_index(i).unwrap();
+            let mut b = Vec::new();
+            m.read_to_end(&mut b).unwrap();
+            (m.name().to_string(), b)
+        })
+        .collect()
+}
+
+#[test]
+fn fmu_has_the_fmi_layout_in_a_fixed_order() {
+    let e = first_model();
+    let id = e.model_identifier();
+    let lib = fake_lib_dir(&e);
+    let out = tempfile::tempdir().unwrap();
+    let path = fmu::package(&e, lib.path(), out.path()).unwrap();
+    assert_eq!(path, out.path().join(format!("{id}.fmu")));
+    let members = read_zip(&path);
+    let names: Vec<&str> = members.iter().map(|(n, _)| n.as_str()).collect();
+    let so = format!("binaries/linux64/{id}.so");
+    assert_eq!(&names[..3], ["modelDescription.xml", so.as_str(), "documentation/index.html"]);
+    let resources: Vec<String> =
+        e.interface().meta.resources.iter().map(|r| format!("resources/{}", r.name)).collect();
+    let mut sorted = resources.clone();
+    sorted.sort();
+    assert_eq!(names[3..].to_vec(), sorted.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(names.iter().all(|n| !n.contains('\\')));
+    assert_eq!(members[0].1, xml_files::generate(&e).unwrap().into_bytes());
+    assert_eq!(members[1].1, b"\x7fELF stand-in");
+}
+
+#[test]
+fn same_inputs_give_the_same_fmu_bytes() {
+    let e = first_model();
+    let lib = fake_lib_dir(&e);
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let pa = fmu::package(&e, lib.path(), a.path()).unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1100)); // a different wall-clock second
+    let pb = fmu::package(&e, lib.path(), b.path()).unwrap();
+    assert_eq!(std::fs::read(pa).unwrap(), std::fs::read(pb).unwrap());
+}
+
+#[test]
+fn missing_binary_names_the_cargo_command() {
+    let e = first_model();
+    let empty = tempfile::tempdir().unwrap();
+    let release = empty.path().join("release");
+    std::fs::create_dir(&release).unwrap();
+    let err = fmu::package(&e, &release, empty.path()).unwrap_err();
+    assert!(matches!(err, PackagerError::MissingBinary { .. }), "{err}");
+    let msg = err.to_string();
+    assert!(msg.contains(&e.so_file_name()), "{msg}");
+    assert!(msg.contains("cargo build --release -p fmu-"), "{msg}");
+}
+
+#[test]
+fn zip_members_must_use_forward_slashes() {
+    let d = tempfile::tempdir().unwrap();
+    let err = write_zip(&d.path().join("x.zip"), &[Member::new("a\\b", "x")]).unwrap_err();
+    assert!(err.to_string().contains("forward slashes"), "{err}");
+}
+
+#[test]
+fn check_xml_reports_missing_changed_and_stale_files() {
+    let m = models();
+    let d = tempfile::tempdir().unwrap();
+    let all = xml_files::check_all(&m, d.path()).unwrap();
+    assert_eq!(all.len(), m.len(), "every file missing");
+    assert!(all.iter().all(|p| matches!(p, xml_files::Mismatch::Missing { .. })));
+
+    xml_files::write_all(&m, d.path()).unwrap();
+    assert!(xml_files::check_all(&m, d.path()).unwrap().is_empty());
+
+    let e = m[0];
+    let path = d.path().join(xml_files::file_name(&e));
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(&path, text.replacen("fmiVersion=\"2.0\"", "fmiVersion=\"2.1\"", 1)).unwrap();
+    std::fs::write(d.path().join("Gone.xml"), "<x/>").unwrap();
+    let p = xml_files::check_all(&m, d.path()).unwrap();
+    assert_eq!(p.len(), 2, "{p:?}");
+    match &p[0] {
+        xml_files::Mismatch::Differs { line, checked_in, generated, .. } => {
+            assert_eq!(*line, 2);
+            assert!(checked_in.contains("2.1") && generated.contains("fmiVersion=\"2.0\""));
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(&p[1], xml_files::Mismatch::Stale { path } if path.ends_with("Gone.xml")));
+}
+
+#[test]
+fn first_difference_counts_lines_from_one() {
+    assert_eq!(xml_files::first_difference("a\nb\n", "a\nb\n"), None);
+    assert_eq!(xml_files::first_difference("a\nb", "a\nc"), Some((2, "b".into(), "c".into())));
+    assert_eq!(xml_files::first_difference("a", "a\nz"), Some((2, "".into(), "z".into())));
+}
+
+const SSD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" name="demo" version="1.0">
+  <ssd:System name="loop">
+    <ssd:Elements>
+      <ssd:Component name="a" source="resources/A.fmu"/>
+      <ssd:Component name="b" source="resources/B.fmu"></ssd:Component>
+      <ssd:Component name="a2" source="resources/A.fmu"/>
+    </ssd:Elements>
+  </ssd:System>
+</ssd:SystemStructureDescription>
+"#;
+
+#[test]
+fn ssp_holds_the_ssd_the_referenced_fmus_and_parameter_sets() {
+    let root = tempfile::tempdir().unwrap();
+    let sys = root.path().join("systems/demo");
+    std::fs::create_dir_all(&sys).unwrap();
+    std::fs::write(sys.join("SystemStructure.ssd"), SSD).unwrap();
+    std::fs::write(sys.join("book.ssv"), "<ssv/>").unwrap();
+    std::fs::write(sys.join("README.md"), "not packaged").unwrap();
+    let fmus = root.path().join("fmu");
+    std::fs::create_dir_all(&fmus).unwrap();
+
+    assert_eq!(ssp::referenced_fmus(&sys.join("SystemStructure.ssd")).unwrap(), ["A.fmu", "B.fmu"]);
+    // Missing FMU: a clear error.
+    std::fs::write(fmus.join("A.fmu"), "fmu A").unwrap();
+    let err = ssp::build(&sys, &fmus, &root.path().join("ssp")).unwrap_err().to_string();
+    assert!(err.contains("resources/B.fmu") && err.contains("package"), "{err}");
+
+    std::fs::write(fmus.join("B.fmu"), "fmu B").unwrap();
+    assert_eq!(ssp::systems(&root.path().join("systems")).unwrap(), [sys.clone()]);
+    let out = ssp::build(&sys, &fmus, &root.path().join("ssp")).unwrap();
+    assert_eq!(out, root.path().join("ssp/demo.ssp"));
+    let members = read_zip(&out);
+    let names: Vec<&str> = members.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["SystemStructure.ssd", "resources/A.fmu", "resources/B.fmu", "book.ssv"]);
+    assert_eq!(members[2].1, b"fmu B");
+    assert_eq!(std::fs::read(sys.join("resources/A.fmu")).unwrap(), b"fmu A");
+}
