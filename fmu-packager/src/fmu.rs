@@ -59,7 +59,7 @@ pub fn build_command(lib_name: &str, lib_dir: &Path) -> String {
 
 /// The package declaring `[lib] name = "<lib_name>"` among `*/fmus/*/Cargo.toml` of the
 /// workspace this packager was built in.
-fn package_of_lib(lib_name: &str) -> Option<String> {
+pub fn package_of_lib(lib_name: &str) -> Option<String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent()?;
     let wanted = format!("name = \"{lib_name}\"");
     for group in std::fs::read_dir(root).ok()?.filter_map(Result::ok) {

@@ -56,7 +56,8 @@ enum Command {
         #[arg(long, default_value = "target/ssp")]
         out: PathBuf,
     },
-    /// Print "<modelIdentifier> <lib file>" for every model.
+    /// Print "<modelIdentifier> <lib file> <cargo package>" for every model (package "?" if no
+    /// workspace manifest declares the lib).
     List,
 }
 
@@ -99,7 +100,8 @@ fn run(cli: Cli) -> Result<ExitCode, PackagerError> {
         }
         Command::List => {
             for e in &models {
-                println!("{} {}", e.model_identifier(), e.so_file_name());
+                let package = fmu::package_of_lib(e.lib_name).unwrap_or_else(|| "?".into());
+                println!("{} {} {package}", e.model_identifier(), e.so_file_name());
             }
         }
     }
