@@ -5,23 +5,23 @@ This is the second implementation of the Rust master (crate ``cosim-master``, bi
 it performs the same FMI calls in the same order with the same arguments, so the two results
 agree bit for bit (the tests allow 1e-12). The semantics, shared with ``cosim``:
 
-* **Time grid.** ``n = round((stop - start) / H)`` steps; ``t_k = start + k*H`` (a product, never
-  an accumulated sum) and the last point is ``stop`` exactly. Step ``k`` is
-  ``doStep(t_k, t_{k+1} - t_k)``.
-* **Initialization.** For every component in ``.ssd`` order: instantiate,
-  ``setupExperiment(start, stop)``, set parameters (SSP bindings, then ``--param`` overrides).
-  Then for every component ``enterInitializationMode``; propagate the connections in dependency
-  order; ``exitInitializationMode`` for every component; propagate again; record ``t_0``.
-* **Propagation in dependency order** (Gauss-Seidel): a variable graph with an edge for every
-  connection (output -> input) and for every ``ModelStructure`` output dependency inside an FMU
-  (input -> output; an output without a ``dependencies`` attribute depends on every input) is
-  sorted topologically; each connection is transferred (get the output, set the input) in the
-  order of its source output. An algebraic loop is an error.
+* **Time grid** (:func:`time_grid`): ``t_k = start + k*H`` (a product, never an accumulated
+  sum) and the last point is ``stop`` exactly. Step ``k`` is ``doStep(t_k, t_{k+1} - t_k)``.
+* **Initialization.** Instantiate every component (``.ssd`` order), then
+  ``setupExperiment(start, stop)`` every one, then set the parameters component by component
+  (SSP bindings in file order, then ``-p`` overrides). ``enterInitializationMode`` every one;
+  propagate in dependency order; ``exitInitializationMode`` every one; propagate again; record
+  ``t_0``.
+* **Propagation in dependency order**: the connections are sorted topologically, connection a
+  (... -> X.u) before b (X.y -> ...) when X's output y depends on its input u (``ModelStructure``
+  dependencies; an output without the attribute depends on every input), ties in .ssd order;
+  each is transferred (get the output, set the input) in that order. An algebraic loop is an
+  error for Gauss-Seidel; Jacobi then initializes in file order.
 * **Gauss-Seidel step** (default): ``doStep`` every component over ``[t_k, t_{k+1}]``, then
   propagate in dependency order and record ``t_{k+1}``.
-* **Jacobi step** (``--algorithm jacobi``, libcosim's scheme): ``doStep`` every component, read
-  every output, record, then set every input from the values read; each connection delays its
-  signal by one step.
+* **Jacobi step** (``--algorithm jacobi``, libcosim's scheme): ``doStep`` every component,
+  record, then read every connection's start (propagation order) and only then set every end;
+  each connection delays its signal by one step.
 * **Record.** ``time`` then ``<component>.<variable>`` for every output, ``.ssd`` component order
   then ``modelDescription.xml`` order, floats as ``repr`` (see :mod:`fsmc_tools.results`).
 """
@@ -29,6 +29,8 @@ agree bit for bit (the tests allow 1e-12). The semantics, shared with ``cosim``:
 from __future__ import annotations
 
 import argparse
+import heapq
+import math
 import shutil
 import sys
 import tempfile
@@ -178,49 +180,39 @@ class Master:
         return out
 
     def _dependency_order(self):
-        """Connections sorted so that every input is set before an output depending on it is
-        read (Kahn's algorithm on the variable graph, ties broken by .ssd order)."""
-        nodes: list[tuple[str, str]] = []
-        index: dict[tuple[str, str], int] = {}
-
-        def node(key):
-            if key not in index:
-                index[key] = len(nodes)
-                nodes.append(key)
-            return index[key]
-
-        edges: dict[int, list[int]] = {}
-        for inst in self.instances:
-            for v in inst.inputs:
-                node((inst.name, v.name))
-            for v in inst.outputs:
-                node((inst.name, v.name))
-        for inst in self.instances:
-            for out, ins in inst.depends.items():
-                for i in sorted(ins, key=lambda n: index[(inst.name, n)]):
-                    edges.setdefault(index[(inst.name, i)], []).append(index[(inst.name, out)])
-        for src, sv, dst, dv in self.connections:
-            edges.setdefault(index[(src.name, sv.name)], []).append(index[(dst.name, dv.name)])
-        indeg = [0] * len(nodes)
-        for a, bs in edges.items():
-            for b in bs:
-                indeg[b] += 1
-        ready = sorted(i for i in range(len(nodes)) if indeg[i] == 0)
-        rank: dict[int, int] = {}
+        """Connections in propagation order, computed as ``cosim`` does (schedule.rs): nodes are
+        the connections; connection a (... -> X.u) comes before b (X.y -> ...) when X's output y
+        depends on its input u; Kahn's algorithm, ties broken by the connection's position in
+        the .ssd. Returns None for an algebraic loop (a cycle)."""
+        n = len(self.connections)
+        succ: list[list[int]] = [[] for _ in range(n)]
+        indeg = [0] * n
+        for bi, (src_b, sv_b, _, _) in enumerate(self.connections):
+            deps = src_b.depends[sv_b.name]
+            for ai, (_, _, dst_a, dv_a) in enumerate(self.connections):
+                if dst_a is src_b and dv_a.name in deps:
+                    succ[ai].append(bi)
+                    indeg[bi] += 1
+        ready = [i for i in range(n) if indeg[i] == 0]
+        heapq.heapify(ready)
+        order = []
         while ready:
-            n = ready.pop(0)
-            rank[n] = len(rank)
-            for b in edges.get(n, []):
+            a = heapq.heappop(ready)
+            order.append(a)
+            for b in succ[a]:
                 indeg[b] -= 1
                 if indeg[b] == 0:
-                    ready.append(b)
-                    ready.sort()
-        if len(rank) < len(nodes):
-            loop = [f"{nodes[i][0]}.{nodes[i][1]}" for i in range(len(nodes)) if i not in rank]
-            raise MasterError("algebraic loop through " + ", ".join(loop) +
-                              " (declare exact ModelStructure dependencies, or use "
-                              "--algorithm jacobi)")
-        return sorted(self.connections, key=lambda c: rank[index[(c[0].name, c[1].name)]])
+                    heapq.heappush(ready, b)
+        if len(order) < n:
+            return None
+        return [self.connections[i] for i in order]
+
+    def _loop_message(self) -> str:
+        stuck = sorted({f"{src.name}.{sv.name} -> {dst.name}.{dv.name}"
+                        for src, sv, dst, dv in self.connections})
+        return ("algebraic loop among the connections " + "; ".join(stuck) + " (each output "
+                "depends directly on an input): declare exact ModelStructure dependencies, or "
+                "run with --algorithm jacobi")
 
     # --- phases --------------------------------------------------------------------------------
     def columns(self) -> list[str]:
@@ -229,80 +221,103 @@ class Master:
     def record(self) -> list:
         return [i.get(v) for i in self.instances for v in i.outputs]
 
-    def propagate(self) -> None:
-        for src, sv, dst, dv in self.order:
+    def propagate(self, order) -> None:
+        for src, sv, dst, dv in order:
             dst.set(dv, src.get(sv))
 
     def _parameters(self, overrides: list[str]) -> list[tuple[Instance, object, object]]:
-        todo = []
+        """(instance, variable, value) in the order cosim sets them: component by component
+        in .ssd order, each with its SSP bindings in file order, then its overrides."""
+        per: dict[str, list] = {i.name: [] for i in self.instances}
         for p in self.system.parameters:
             inst = self.by_name[p.component]
-            todo.append((inst, inst.var(p.name), p.value))
+            per[p.component].append((inst, inst.var(p.name), p.value))
         for text in overrides:
             comp, var, value = parse_override(text)
             if comp not in self.by_name:
-                raise MasterError(f"--param {text!r}: no component {comp!r} (components: "
+                raise MasterError(f"-p {text!r}: no component {comp!r} (components: "
                                   f"{', '.join(self.by_name)})")
             inst = self.by_name[comp]
             v = inst.var(var)
-            todo.append((inst, v, convert(value, v.type, f"--param {text!r}")))
-        return todo
+            per[comp].append((inst, v, convert(value, v.type, f"-p {text!r}")))
+        return [item for i in self.instances for item in per[i.name]]
 
     def run(self, output: Path, algorithm: str = "gauss-seidel", step: float | None = None,
-            stop: float | None = None, overrides: list[str] = ()) -> int:
+            stop: float | None = None, overrides: list[str] = (),
+            start: float | None = None) -> int:
         """Run and write ``output``; returns the number of steps taken."""
         if algorithm not in ALGORITHMS:
             raise MasterError(f"unknown algorithm {algorithm!r} (use one of {ALGORITHMS})")
-        t0 = self.system.start_time
+        order = self.order
+        if order is None:
+            if algorithm == "gauss-seidel":
+                raise MasterError(self._loop_message())
+            # Jacobi breaks loops while stepping; initialization uses file order (as cosim)
+            order = list(self.connections)
+        t0 = start if start is not None else self.system.start_time
         h = step if step is not None else self.system.step_size
         t_end = stop if stop is not None else self.system.stop_time
-        if h is None or not h > 0:
+        if h is None:
             raise MasterError(f"{self.system.ssd_path}: no step size (give --step or an "
                               "osp:FixedStepAlgorithm baseStepSize)")
-        if t_end is None or not t_end > t0:
-            raise MasterError(f"{self.system.ssd_path}: no stop time after the start time (give "
-                              "--stop or a DefaultExperiment stopTime)")
-        n = max(1, round((t_end - t0) / h))
-        grid = [t0 + k * h for k in range(n)] + [t_end]
+        if t_end is None:
+            raise MasterError(f"{self.system.ssd_path}: no stopTime in ssd:DefaultExperiment: "
+                              "give --stop")
+        grid = time_grid(t0, t_end, h)
         params = self._parameters(list(overrides))
         started = []
         try:
             for inst in self.instances:
                 inst.slave.instantiate()
                 started.append(inst)
+            for inst in self.instances:
                 inst.slave.setupExperiment(startTime=t0, stopTime=t_end)
             for inst, v, value in params:
                 inst.set(v, value)
             for inst in self.instances:
                 inst.slave.enterInitializationMode()
-            self.propagate()
+            self.propagate(order)
             for inst in self.instances:
                 inst.slave.exitInitializationMode()
-            self.propagate()
+            self.propagate(order)
             with CsvWriter(output, self.columns()) as csv_out:
-                csv_out.row(t0, self.record())
-                for k in range(n):
-                    tk, hk = grid[k], grid[k + 1] - grid[k]
+                csv_out.row(grid[0], self.record())
+                for k in range(len(grid) - 1):
+                    tk, t_next = grid[k], grid[k + 1]
                     for inst in self.instances:
                         try:
-                            inst.slave.doStep(tk, hk)
+                            inst.slave.doStep(tk, t_next - tk)
                         except Exception as err:
-                            raise MasterError(f"{inst.name}: doStep({tk!r}, {hk!r}) failed: "
-                                              f"{err}") from err
+                            raise MasterError(f"{inst.name}: doStep({tk!r}, {t_next - tk!r}) "
+                                              f"failed: {err}") from err
                     if algorithm == "gauss-seidel":
-                        self.propagate()
-                        csv_out.row(grid[k + 1], self.record())
+                        self.propagate(order)
+                        csv_out.row(t_next, self.record())
                     else:
-                        values = [src.get(sv) for src, sv, _, _ in self.connections]
-                        csv_out.row(grid[k + 1], self.record())
-                        for (_, _, dst, dv), value in zip(self.connections, values):
+                        csv_out.row(t_next, self.record())
+                        pending = [src.get(sv) for src, sv, _, _ in order]
+                        for (_, _, dst, dv), value in zip(order, pending):
                             dst.set(dv, value)
             for inst in self.instances:
                 inst.slave.terminate()
         finally:
             for inst in started:
                 inst.slave.freeInstance()
-        return n
+        return len(grid) - 1
+
+
+def time_grid(start: float, stop: float, step: float) -> list[float]:
+    """Communication points t_0..t_N as cosim computes them (master.rs ``time_grid``):
+    ``t_k = start + k*step`` for k < N and ``t_N = stop``; N is (stop-start)/step rounded when it
+    is within 1e-9 (relative) of an integer, else rounded up (a shorter last step)."""
+    if not (step > 0 and math.isfinite(step)):
+        raise MasterError(f"the step size must be a positive number, not {step}")
+    if not (stop > start and math.isfinite(start) and math.isfinite(stop)):
+        raise MasterError(f"the stop time ({stop}) must be after the start time ({start})")
+    ratio = (stop - start) / step
+    n = round(ratio) if abs(ratio - round(ratio)) <= 1e-9 * max(ratio, 1.0) else math.ceil(ratio)
+    n = max(int(n), 1)
+    return [start + k * step for k in range(n)] + [stop]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -314,13 +329,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--step", type=float, help="communication step, s (default: the .ssd's "
                     "osp:FixedStepAlgorithm baseStepSize)")
     ap.add_argument("--stop", type=float, help="stop time, s (default: DefaultExperiment)")
-    ap.add_argument("--param", action="append", default=[], metavar="COMP.VAR=VALUE",
+    ap.add_argument("--start", type=float, help="start time, s (default: DefaultExperiment)")
+    ap.add_argument("-p", "--parameter", "--param", dest="param", action="append", default=[],
+                    metavar="COMP.VAR=VALUE",
                     help="override a parameter after the SSP bindings (repeatable)")
     args = ap.parse_args(argv)
     workdir = Path(tempfile.mkdtemp(prefix="fmpy_master-"))
     try:
         master = Master(load_system(args.system), workdir)
-        n = master.run(Path(args.output), args.algorithm, args.step, args.stop, args.param)
+        n = master.run(Path(args.output), args.algorithm, args.step, args.stop, args.param,
+                       args.start)
     except (MasterError, SspError) as err:
         print(f"fmpy_master: {err}", file=sys.stderr)
         return 1
