@@ -764,19 +764,28 @@ impl<M: Model> Instance<M> {
                     copy_store(&mut s.store, &s.backup);
                     return Err(e);
                 }
-                let bad = s
-                    .checked_finite
-                    .iter()
-                    .copied()
-                    .find(|&r| !s.store.reals[r as usize].is_finite());
-                if let Some(r) = bad {
-                    let value = s.store.reals[r as usize];
+                let finite = |r: &u32| s.store.reals[*r as usize].is_finite();
+                if !s.checked_finite.iter().all(finite) {
+                    // Error path only: name every non-finite value, then restore.
+                    let values: Vec<String> = s
+                        .checked_finite
+                        .iter()
+                        .filter(|r| !finite(r))
+                        .map(|&r| {
+                            let v = s.iface.lookup(VarRef {
+                                base: BaseType::Real,
+                                vr: r,
+                            });
+                            let name = v.map_or("?", |v| v.name.as_str());
+                            format!("{name} = {}", s.store.reals[r as usize])
+                        })
+                        .collect();
                     copy_store(&mut s.store, &s.backup);
-                    let name = &s.variable(BaseType::Real, r)?.name;
                     return Err(Fail::Broken(format!(
-                        "{name} = {value} after the step from {tc} s to {end} s; the step was \
-                     rejected and the values restored to those at {tc} s (reduce the step size \
-                     or check the inputs and parameters)"
+                        "{} after the step from {tc} s to {end} s; the step was rejected and \
+                         the values restored to those at {tc} s (reduce the step size or check \
+                         the inputs and parameters)",
+                        values.join(", ")
                     )));
                 }
                 s.time = end;

@@ -35,19 +35,34 @@ fn full_legal_sequence_follows_the_analytic_solution() {
         assert_eq!(i.step(t, 0.1), OK);
         t += 0.1;
         let x = analytic_x(3.0, 2.0, 0.25, t);
-        assert!((i.y() - (x + 1.0)).abs() < 1e-12, "t = {t}: {} vs {}", i.y(), x + 1.0);
+        assert!(
+            (i.y() - (x + 1.0)).abs() < 1e-12,
+            "t = {t}: {} vs {}",
+            i.y(),
+            x + 1.0
+        );
     }
     let mut last = 0.0;
-    assert_eq!(unsafe { fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2LastSuccessfulTime, &mut last) }, OK);
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2LastSuccessfulTime, &mut last) },
+        OK
+    );
     assert!((last - 1.0).abs() < 1e-12);
     let mut terminated = 7;
-    assert_eq!(unsafe { fmi2GetBooleanStatus(i.0, fmi2StatusKind_fmi2Terminated, &mut terminated) }, OK);
+    assert_eq!(
+        unsafe { fmi2GetBooleanStatus(i.0, fmi2StatusKind_fmi2Terminated, &mut terminated) },
+        OK
+    );
     assert_eq!(terminated, fmi2False as i32);
     assert_eq!(i.terminate(), OK);
     // Values can still be read after terminate.
     assert_eq!(i.real(VR_X).0, OK);
     i.free();
-    let errors: Vec<_> = host.records().into_iter().filter(|r| r.status >= ERROR).collect();
+    let errors: Vec<_> = host
+        .records()
+        .into_iter()
+        .filter(|r| r.status >= ERROR)
+        .collect();
     assert!(errors.is_empty(), "{errors:?}");
 }
 
@@ -70,14 +85,29 @@ fn illegal_call_sequences_log_and_leave_the_state() {
     let host = Host::new();
     let i = host.instantiate("seq");
     let cases: Vec<(&str, Box<dyn Fn() -> fmi2Status>)> = vec![
-        ("fmi2DoStep in state Instantiated", Box::new(|| i.step(0.0, 0.1))),
-        ("fmi2GetReal in state Instantiated", Box::new(|| i.real(VR_Y).0)),
-        ("fmi2ExitInitializationMode in state Instantiated", Box::new(|| i.exit_init())),
-        ("fmi2Terminate in state Instantiated", Box::new(|| i.terminate())),
-        ("fmi2GetRealStatus in state Instantiated", Box::new(|| {
-            let mut t = 0.0;
-            unsafe { fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) }
-        })),
+        (
+            "fmi2DoStep in state Instantiated",
+            Box::new(|| i.step(0.0, 0.1)),
+        ),
+        (
+            "fmi2GetReal in state Instantiated",
+            Box::new(|| i.real(VR_Y).0),
+        ),
+        (
+            "fmi2ExitInitializationMode in state Instantiated",
+            Box::new(|| i.exit_init()),
+        ),
+        (
+            "fmi2Terminate in state Instantiated",
+            Box::new(|| i.terminate()),
+        ),
+        (
+            "fmi2GetRealStatus in state Instantiated",
+            Box::new(|| {
+                let mut t = 0.0;
+                unsafe { fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) }
+            }),
+        ),
     ];
     for (line, call) in &cases {
         host.clear();
@@ -89,17 +119,32 @@ fn illegal_call_sequences_log_and_leave_the_state() {
     assert_eq!(i.enter_init(), OK);
     host.clear();
     assert_eq!(i.enter_init(), ERROR);
-    assert_eq!(host.last_error(), "illegal call sequence: fmi2EnterInitializationMode in state InitializationMode");
+    assert_eq!(
+        host.last_error(),
+        "illegal call sequence: fmi2EnterInitializationMode in state InitializationMode"
+    );
     assert_eq!(i.setup(0.0, None), ERROR);
-    assert_eq!(host.last_error(), "illegal call sequence: fmi2SetupExperiment in state InitializationMode");
+    assert_eq!(
+        host.last_error(),
+        "illegal call sequence: fmi2SetupExperiment in state InitializationMode"
+    );
     assert_eq!(i.exit_init(), OK);
     assert_eq!(i.setup(0.0, None), ERROR);
-    assert_eq!(host.last_error(), "illegal call sequence: fmi2SetupExperiment in state StepComplete");
+    assert_eq!(
+        host.last_error(),
+        "illegal call sequence: fmi2SetupExperiment in state StepComplete"
+    );
     assert_eq!(i.terminate(), OK);
     assert_eq!(i.step(0.0, 0.1), ERROR);
-    assert_eq!(host.last_error(), "illegal call sequence: fmi2DoStep in state Terminated");
+    assert_eq!(
+        host.last_error(),
+        "illegal call sequence: fmi2DoStep in state Terminated"
+    );
     assert_eq!(i.set_real(&[VR_U], &[1.0]), ERROR);
-    assert_eq!(host.last_error(), "illegal call sequence: fmi2SetReal in state Terminated");
+    assert_eq!(
+        host.last_error(),
+        "illegal call sequence: fmi2SetReal in state Terminated"
+    );
     i.free();
 }
 
@@ -113,23 +158,61 @@ fn unsupported_functions_say_why() {
     let mut out = [0.0];
     let dv = [1.0];
     unsafe {
-        assert_eq!(fmi2GetDirectionalDerivative(i.0, vr.as_ptr(), 1, vr.as_ptr(), 1, dv.as_ptr(), out.as_mut_ptr()), ERROR);
-        assert!(host.last_error().contains("providesDirectionalDerivative=\"false\""));
-        assert_eq!(fmi2SetRealInputDerivatives(i.0, vr.as_ptr(), 1, order.as_ptr(), dv.as_ptr()), ERROR);
+        assert_eq!(
+            fmi2GetDirectionalDerivative(
+                i.0,
+                vr.as_ptr(),
+                1,
+                vr.as_ptr(),
+                1,
+                dv.as_ptr(),
+                out.as_mut_ptr()
+            ),
+            ERROR
+        );
+        assert!(
+            host.last_error()
+                .contains("providesDirectionalDerivative=\"false\"")
+        );
+        assert_eq!(
+            fmi2SetRealInputDerivatives(i.0, vr.as_ptr(), 1, order.as_ptr(), dv.as_ptr()),
+            ERROR
+        );
         assert!(host.last_error().contains("canInterpolateInputs=\"false\""));
-        assert_eq!(fmi2GetRealOutputDerivatives(i.0, vr.as_ptr(), 1, order.as_ptr(), out.as_mut_ptr()), ERROR);
+        assert_eq!(
+            fmi2GetRealOutputDerivatives(i.0, vr.as_ptr(), 1, order.as_ptr(), out.as_mut_ptr()),
+            ERROR
+        );
         assert!(host.last_error().contains("maxOutputDerivativeOrder=\"0\""));
         assert_eq!(fmi2CancelStep(i.0), ERROR);
-        assert!(host.last_error().starts_with("fmi2CancelStep is not supported: fmi2DoStep is synchronous"));
+        assert!(
+            host.last_error()
+                .starts_with("fmi2CancelStep is not supported: fmi2DoStep is synchronous")
+        );
         let mut st = fmi2Status_fmi2OK;
-        assert_eq!(fmi2GetStatus(i.0, fmi2StatusKind_fmi2DoStepStatus, &mut st), ERROR);
-        assert!(host.last_error().contains("fmi2DoStepStatus is not available"));
+        assert_eq!(
+            fmi2GetStatus(i.0, fmi2StatusKind_fmi2DoStepStatus, &mut st),
+            ERROR
+        );
+        assert!(
+            host.last_error()
+                .contains("fmi2DoStepStatus is not available")
+        );
         let mut n = 0;
-        assert_eq!(fmi2GetIntegerStatus(i.0, fmi2StatusKind_fmi2DoStepStatus, &mut n), ERROR);
+        assert_eq!(
+            fmi2GetIntegerStatus(i.0, fmi2StatusKind_fmi2DoStepStatus, &mut n),
+            ERROR
+        );
         let mut s = std::ptr::null();
-        assert_eq!(fmi2GetStringStatus(i.0, fmi2StatusKind_fmi2PendingStatus, &mut s), ERROR);
+        assert_eq!(
+            fmi2GetStringStatus(i.0, fmi2StatusKind_fmi2PendingStatus, &mut s),
+            ERROR
+        );
         let mut r = 0.0;
-        assert_eq!(fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2Terminated, &mut r), ERROR);
+        assert_eq!(
+            fmi2GetRealStatus(i.0, fmi2StatusKind_fmi2Terminated, &mut r),
+            ERROR
+        );
         assert!(host.last_error().contains("only fmi2LastSuccessfulTime"));
     }
     // Still usable after these errors.
@@ -143,8 +226,18 @@ fn instantiate_rejects_bad_arguments_with_a_reason() {
     let g = guid();
     let cs = fmi2Type_fmi2CoSimulation;
     let cases = [
-        (Some("a"), cs, "{00000000-0000-0000-0000-000000000000}", "does not match this binary's GUID"),
-        (Some("a"), fmi2Type_fmi2ModelExchange, g.as_str(), "fmuType is fmi2ModelExchange"),
+        (
+            Some("a"),
+            cs,
+            "{00000000-0000-0000-0000-000000000000}",
+            "does not match this binary's GUID",
+        ),
+        (
+            Some("a"),
+            fmi2Type_fmi2ModelExchange,
+            g.as_str(),
+            "fmuType is fmi2ModelExchange",
+        ),
         (Some(""), cs, g.as_str(), "instanceName is empty"),
         (None, cs, g.as_str(), "instanceName is NULL"),
     ];
@@ -153,12 +246,25 @@ fn instantiate_rejects_bad_arguments_with_a_reason() {
         let c = host.instantiate_with(name, ty, guid, None, false);
         assert!(c.is_null(), "{reason}");
         let m = host.last_error();
-        assert!(m.starts_with("fmi2Instantiate: ") && m.contains(reason), "{m}");
+        assert!(
+            m.starts_with("fmi2Instantiate: ") && m.contains(reason),
+            "{m}"
+        );
     }
     // NULL callbacks or NULL logger: NULL, nobody to tell (stderr only).
     let name = CString::new("a").unwrap();
     let gc = CString::new(g.clone()).unwrap();
-    let c = unsafe { fmi2Instantiate(name.as_ptr(), cs, gc.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0) };
+    let c = unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            cs,
+            gc.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        )
+    };
     assert!(c.is_null());
     let mut cb = *host.callbacks;
     cb.logger = None;
@@ -177,10 +283,20 @@ fn resource_locations_decode_in_every_form() {
     ];
     for uri in forms {
         host.clear();
-        let c = host.instantiate_with(Some("r"), fmi2Type_fmi2CoSimulation, &guid(), Some(uri), true);
+        let c = host.instantiate_with(
+            Some("r"),
+            fmi2Type_fmi2CoSimulation,
+            &guid(),
+            Some(uri),
+            true,
+        );
         assert!(!c.is_null());
         let m = host.messages();
-        assert!(m.iter().any(|m| m.starts_with("resources: Some(\"/tmp/my fmu/resources")), "{uri}: {m:?}");
+        assert!(
+            m.iter()
+                .any(|m| m.starts_with("resources: Some(\"/tmp/my fmu/resources")),
+            "{uri}: {m:?}"
+        );
         unsafe { fmi2FreeInstance(c) };
     }
     // Absent or not a file: allowed, no folder.
@@ -201,10 +317,22 @@ fn set_rejects_bad_values_and_unsettable_variables() {
         assert_eq!(s, ERROR, "{msg}");
         assert_eq!(host.last_error(), msg);
     };
-    expect(i.set_real(&[VR_K], &[f64::NAN]), "fmi2SetReal: K = NaN is not a finite number");
-    expect(i.set_real(&[VR_K], &[f64::INFINITY]), "fmi2SetReal: K = inf is not a finite number");
-    expect(i.set_real(&[VR_T], &[0.0]), "fmi2SetReal: T = 0 is outside its declared range [0.001, 100]");
-    expect(i.set_integer(&[VR_FAULT], &[4]), "fmi2SetInteger: fault = 4 is outside its declared range [0, 3]");
+    expect(
+        i.set_real(&[VR_K], &[f64::NAN]),
+        "fmi2SetReal: K = NaN is not a finite number",
+    );
+    expect(
+        i.set_real(&[VR_K], &[f64::INFINITY]),
+        "fmi2SetReal: K = inf is not a finite number",
+    );
+    expect(
+        i.set_real(&[VR_T], &[0.0]),
+        "fmi2SetReal: T = 0 is outside its declared range [0.001, 100]",
+    );
+    expect(
+        i.set_integer(&[VR_FAULT], &[4]),
+        "fmi2SetInteger: fault = 4 is outside its declared range [0, 3]",
+    );
     expect(
         i.set_real(&[42], &[1.0]),
         "fmi2SetReal: value reference 42 is not a Real variable of Lag (Real value references are 0..6)",
@@ -216,13 +344,29 @@ fn set_rejects_bad_values_and_unsettable_variables() {
          initial=\"exact\" or initial=\"approx\" may be set",
     );
     // Nothing is written when one value of the call is bad.
-    expect(i.set_real(&[VR_K, VR_T], &[5.0, -1.0]), "fmi2SetReal: T = -1 is outside its declared range [0.001, 100]");
-    expect(unsafe { fmi2SetReal(i.0, std::ptr::null(), 2, [1.0, 2.0].as_ptr()) }, "fmi2SetReal: vr is NULL but its length is 2");
-    expect(unsafe { fmi2SetReal(i.0, [VR_K].as_ptr(), 1, std::ptr::null()) }, "fmi2SetReal: value is NULL but its length is 1");
-    assert_eq!(unsafe { fmi2SetReal(i.0, std::ptr::null(), 0, std::ptr::null()) }, OK, "n = 0 with NULL is fine");
+    expect(
+        i.set_real(&[VR_K, VR_T], &[5.0, -1.0]),
+        "fmi2SetReal: T = -1 is outside its declared range [0.001, 100]",
+    );
+    expect(
+        unsafe { fmi2SetReal(i.0, std::ptr::null(), 2, [1.0, 2.0].as_ptr()) },
+        "fmi2SetReal: vr is NULL but its length is 2",
+    );
+    expect(
+        unsafe { fmi2SetReal(i.0, [VR_K].as_ptr(), 1, std::ptr::null()) },
+        "fmi2SetReal: value is NULL but its length is 1",
+    );
+    assert_eq!(
+        unsafe { fmi2SetReal(i.0, std::ptr::null(), 0, std::ptr::null()) },
+        OK,
+        "n = 0 with NULL is fine"
+    );
     let bad = [0xffu8, 0];
     let p = bad.as_ptr().cast::<std::ffi::c_char>();
-    expect(unsafe { fmi2SetString(i.0, [VR_LABEL].as_ptr(), 1, &p) }, "fmi2SetString: value[0] for label is not UTF-8");
+    expect(
+        unsafe { fmi2SetString(i.0, [VR_LABEL].as_ptr(), 1, &p) },
+        "fmi2SetString: value[0] for label is not UTF-8",
+    );
     i.initialize(None, 1.0);
     // K was not changed by the rejected call: one step from x = 0 gives x = K u (1 - e^{-h/T}).
     assert_eq!(i.step(0.0, 0.1), OK);
@@ -235,7 +379,12 @@ fn set_rejects_bad_values_and_unsettable_variables() {
         "fmi2SetReal: T (causality=\"parameter\", variability=\"fixed\", initial=\"exact\") cannot \
          be set in state StepComplete: between steps only inputs and tunable parameters may be set",
     );
-    assert!(i.set_real(&[VR_X], &[1.0]) == ERROR && host.last_error().starts_with("fmi2SetReal: x (causality=\"local\""));
+    assert!(
+        i.set_real(&[VR_X], &[1.0]) == ERROR
+            && host
+                .last_error()
+                .starts_with("fmi2SetReal: x (causality=\"local\"")
+    );
     i.free();
 }
 
@@ -245,14 +394,23 @@ fn strings_round_trip_and_stay_valid_until_the_next_get() {
     let i = host.instantiate("str");
     let v = CString::new("a fuzzy label").unwrap();
     let p = v.as_ptr();
-    assert_eq!(unsafe { fmi2SetString(i.0, [VR_LABEL].as_ptr(), 1, &p) }, OK);
+    assert_eq!(
+        unsafe { fmi2SetString(i.0, [VR_LABEL].as_ptr(), 1, &p) },
+        OK
+    );
     drop(v);
     assert_eq!(i.enter_init(), OK);
     let mut out = [std::ptr::null(); 2];
-    assert_eq!(unsafe { fmi2GetString(i.0, [VR_LABEL, VR_LABEL].as_ptr(), 2, out.as_mut_ptr()) }, OK);
+    assert_eq!(
+        unsafe { fmi2GetString(i.0, [VR_LABEL, VR_LABEL].as_ptr(), 2, out.as_mut_ptr()) },
+        OK
+    );
     assert_eq!(i.y(), 0.0); // another call in between
     for o in out {
-        assert_eq!(unsafe { CStr::from_ptr(o) }.to_str().unwrap(), "a fuzzy label");
+        assert_eq!(
+            unsafe { CStr::from_ptr(o) }.to_str().unwrap(),
+            "a fuzzy label"
+        );
     }
     i.free();
 }
@@ -275,7 +433,11 @@ fn outputs_follow_inputs_and_parameters_without_a_step() {
     assert_eq!(i.y(), 2.25);
     assert_eq!(i.integer(VR_N_INIT), (OK, 2));
     assert_eq!(i.exit_init(), OK);
-    assert_eq!(i.integer(VR_N_INIT), (OK, 2), "exit needs no new initialize");
+    assert_eq!(
+        i.integer(VR_N_INIT),
+        (OK, 2),
+        "exit needs no new initialize"
+    );
     assert_eq!(i.set_real(&[VR_U], &[-1.0]), OK);
     assert_eq!(i.y(), 0.25 - 2.0, "direct feedthrough between steps");
     i.free();
@@ -291,23 +453,53 @@ fn do_step_checks_time_and_step_size() {
         let m = host.last_error();
         assert!(m.starts_with(start), "{m}");
     };
-    expect(i.step(0.0, 0.0), "fmi2DoStep: communicationStepSize = 0 s must be a finite number > 0");
-    expect(i.step(0.0, -0.1), "fmi2DoStep: communicationStepSize = -0.1 s must be");
-    expect(i.step(0.0, f64::NAN), "fmi2DoStep: communicationStepSize = NaN s must be");
-    expect(i.step(0.5, 0.1), "fmi2DoStep: currentCommunicationPoint = 0.5 s is not the FMU's time 0 s");
-    expect(i.step(0.0, 1.5), "fmi2DoStep: the step from 0 s by 1.5 s ends at 1.5 s, after the stop time 1 s");
+    expect(
+        i.step(0.0, 0.0),
+        "fmi2DoStep: communicationStepSize = 0 s must be a finite number > 0",
+    );
+    expect(
+        i.step(0.0, -0.1),
+        "fmi2DoStep: communicationStepSize = -0.1 s must be",
+    );
+    expect(
+        i.step(0.0, f64::NAN),
+        "fmi2DoStep: communicationStepSize = NaN s must be",
+    );
+    expect(
+        i.step(0.5, 0.1),
+        "fmi2DoStep: currentCommunicationPoint = 0.5 s is not the FMU's time 0 s",
+    );
+    expect(
+        i.step(0.0, 1.5),
+        "fmi2DoStep: the step from 0 s by 1.5 s ends at 1.5 s, after the stop time 1 s",
+    );
     // Variable steps, times as libcosim makes them (from integer nanoseconds), never exact.
     let mut ns: i64 = 0;
     let mut x = 0.0;
-    for step_ns in [100_000_000i64, 250_000_000, 1_000_000, 149_000_000, 300_000_000, 199_999_999] {
+    for step_ns in [
+        100_000_000i64,
+        250_000_000,
+        1_000_000,
+        149_000_000,
+        300_000_000,
+        199_999_999,
+    ] {
         let t = ns as f64 * 1e-9;
         let h = (ns + step_ns) as f64 * 1e-9 - t;
-        assert_eq!(i.step(t, h), OK, "t = {t}, h = {h}: {:?}", host.messages().last());
+        assert_eq!(
+            i.step(t, h),
+            OK,
+            "t = {t}, h = {h}: {:?}",
+            host.messages().last()
+        );
         ns += step_ns;
         x = 2.0 + (x - 2.0) * (-h / 0.5f64).exp();
     }
     let (_, got) = i.real(VR_X);
-    assert!((got - x).abs() < 1e-14 && (got - analytic_x(2.0, 1.0, 0.5, ns as f64 * 1e-9)).abs() < 1e-12);
+    assert!(
+        (got - x).abs() < 1e-14
+            && (got - analytic_x(2.0, 1.0, 0.5, ns as f64 * 1e-9)).abs() < 1e-12
+    );
     // OMSimulator's tiny last step at the stop time: t accumulated by summing, 1e-13 s left.
     let t = ns as f64 * 1e-9; // 0.999999999
     let h = 1.0 - t - 1e-13;
@@ -334,17 +526,26 @@ fn set_debug_logging_controls_categories() {
     assert_eq!(i.setup(0.0, None), OK);
     let r = host.records().pop().unwrap();
     assert_eq!(r.category, "logCalls");
-    assert_eq!(r.message, "fmi2SetupExperiment(tolerance=None, startTime=0, stopTime=None)");
+    assert_eq!(
+        r.message,
+        "fmi2SetupExperiment(tolerance=None, startTime=0, stopTime=None)"
+    );
     let bad = [CString::new("logNope").unwrap()];
     let ptrs: Vec<_> = bad.iter().map(|c| c.as_ptr()).collect();
-    assert_eq!(unsafe { fmi2SetDebugLogging(i.0, 1, 1, ptrs.as_ptr()) }, ERROR);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(i.0, 1, 1, ptrs.as_ptr()) },
+        ERROR
+    );
     assert_eq!(
         host.last_error(),
         "fmi2SetDebugLogging: unknown log category \"logNope\"; the categories of this FMU are: \
          logStatusWarning, logStatusError, logStatusFatal, logCalls, logModel"
     );
     // n = 0: every category off.
-    assert_eq!(unsafe { fmi2SetDebugLogging(i.0, 0, 0, std::ptr::null()) }, OK);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(i.0, 0, 0, std::ptr::null()) },
+        OK
+    );
     host.clear();
     i.enter_init();
     assert!(host.records().is_empty());
@@ -359,7 +560,10 @@ fn model_warnings_raise_the_status() {
     host.clear();
     assert_eq!(i.step(0.0, 0.1), WARNING);
     let r = host.records().pop().unwrap();
-    assert_eq!((r.status, r.category.as_str(), r.message.as_str()), (WARNING, "logStatusWarning", "u = 500 is large"));
+    assert_eq!(
+        (r.status, r.category.as_str(), r.message.as_str()),
+        (WARNING, "logStatusWarning", "u = 500 is large")
+    );
     // With the category off the warning is not shown, but the status still says so.
     let cats = [CString::new("logStatusWarning").unwrap()];
     let ptrs: Vec<_> = cats.iter().map(|c| c.as_ptr()).collect();
@@ -374,7 +578,10 @@ fn model_warnings_raise_the_status() {
 
 #[test]
 fn null_or_foreign_components_are_errors_without_a_crash() {
-    assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 0.1, 0) }, ERROR);
+    assert_eq!(
+        unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 0.1, 0) },
+        ERROR
+    );
     let mut not_an_instance = [0u64; 64];
     let c = not_an_instance.as_mut_ptr().cast();
     assert_eq!(unsafe { fmi2Reset(c) }, ERROR);

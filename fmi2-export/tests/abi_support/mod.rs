@@ -87,7 +87,19 @@ impl Model for Lag {
         let n_init = d.integer("n_init").local(0);
         let n_outputs = d.integer("n_outputs").local(0);
         let label = d.string("label").parameter("lag");
-        LagVars { T, K, d: dd, u, y, x, hold, fault, n_init, n_outputs, label }
+        LagVars {
+            T,
+            K,
+            d: dd,
+            u,
+            y,
+            x,
+            hold,
+            fault,
+            n_init,
+            n_outputs,
+            label,
+        }
     }
 
     fn new(v: LagVars, ctx: &mut dyn Context) -> ModelResult<Self> {
@@ -151,7 +163,11 @@ unsafe extern "C" fn record(
     arg: *const c_char,
 ) {
     let s = |p: *const c_char| {
-        if p.is_null() { "<NULL>".to_string() } else { unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned() }
+        if p.is_null() {
+            "<NULL>".to_string()
+        } else {
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
     };
     let log = unsafe { &*(env as *const Mutex<Vec<Rec>>) };
     log.lock().unwrap().push(Rec {
@@ -227,7 +243,11 @@ impl Host {
     /// The last message, which must be an error in `logStatusError`.
     pub fn last_error(&self) -> String {
         let r = self.records().pop().expect("a message was logged");
-        assert_eq!((r.status, r.category.as_str()), (ERROR, "logStatusError"), "{r:?}");
+        assert_eq!(
+            (r.status, r.category.as_str()),
+            (ERROR, "logStatusError"),
+            "{r:?}"
+        );
         r.message
     }
 
@@ -258,7 +278,13 @@ impl Host {
 
     /// A Co-Simulation instance with the right GUID and logging on.
     pub fn instantiate(&self, name: &str) -> Inst {
-        let c = self.instantiate_with(Some(name), fmi2Type_fmi2CoSimulation, &guid(), Some("file:///tmp/lag/resources"), true);
+        let c = self.instantiate_with(
+            Some(name),
+            fmi2Type_fmi2CoSimulation,
+            &guid(),
+            Some("file:///tmp/lag/resources"),
+            true,
+        );
         assert!(!c.is_null(), "instantiate failed: {:?}", self.messages());
         Inst(c)
     }
@@ -295,7 +321,16 @@ impl Inst {
         (s, x)
     }
     pub fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
-        unsafe { crate::fmi2SetupExperiment(self.0, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) }
+        unsafe {
+            crate::fmi2SetupExperiment(
+                self.0,
+                0,
+                0.0,
+                start,
+                stop.is_some() as i32,
+                stop.unwrap_or(0.0),
+            )
+        }
     }
     pub fn enter_init(&self) -> fmi2Status {
         unsafe { crate::fmi2EnterInitializationMode(self.0) }
