@@ -104,7 +104,7 @@ impl<'a> Lines<'a> {
             lines.push((i + 1, line));
         }
         // A trailing newline does not start a new line for error messages.
-        let end_line = if text.ends_with('\n') { count } else { count + 1 };
+        let end_line = if text.is_empty() || text.ends_with('\n') { count } else { count + 1 };
         Self { lines, next: 0, end_line }
     }
 
