@@ -181,7 +181,9 @@ pub struct Instance<M: Model> {
     checked_finite: Vec<u32>,
     /// The strings returned by the last `fmi2GetString`, valid until the next one.
     strings_out: Vec<CString>,
-    /// Live FMU states; the host's `fmi2FMUstate` is the address of one of them.
+    /// Live FMU states; the host's `fmi2FMUstate` is the address of one of them, so each is
+    /// boxed to keep its address while the vector grows.
+    #[allow(clippy::vec_box)]
     snapshots: Vec<Box<Snapshot>>,
 }
 
@@ -508,20 +510,20 @@ impl<M: Model> Instance<M> {
             if !start_time.is_finite() {
                 return Err(format!("startTime = {start_time} is not a finite number").into());
             }
-            if let Some(stop) = stop_time {
-                if !stop.is_finite() || stop < start_time {
-                    return Err(format!(
-                        "stopTime = {stop} must be a finite number not before startTime = {start_time}"
-                    )
-                    .into());
-                }
+            if let Some(stop) = stop_time.filter(|&x| !x.is_finite() || x < start_time) {
+                return Err(format!(
+                    "stopTime = {stop} must be a finite number not before startTime = {start_time}"
+                )
+                .into());
             }
-            if let Some(tol) = tolerance {
-                if !(tol.is_finite() && tol > 0.0) {
-                    return Err(format!("tolerance = {tol} must be a finite number > 0").into());
-                }
+            if let Some(tol) = tolerance.filter(|&x| !(x.is_finite() && x > 0.0)) {
+                return Err(format!("tolerance = {tol} must be a finite number > 0").into());
             }
-            s.setup = Setup { start_time, stop_time, tolerance };
+            s.setup = Setup {
+                start_time,
+                stop_time,
+                tolerance,
+            };
             s.time = start_time;
             s.last_successful_time = start_time;
             Ok(())
@@ -746,14 +748,13 @@ impl<M: Model> Instance<M> {
                     .into());
                 }
                 let end = tc + h;
-                if let Some(stop) = s.setup.stop_time {
-                    if end > stop && !close_in_time(end, stop) {
-                        return Err(format!(
-                            "the step from {tc} s by {h} s ends at {end} s, after the stop time \
+                let past = |&stop: &f64| end > stop && !close_in_time(end, stop);
+                if let Some(stop) = s.setup.stop_time.filter(past) {
+                    return Err(format!(
+                        "the step from {tc} s by {h} s ends at {end} s, after the stop time \
                          {stop} s given to fmi2SetupExperiment"
-                        )
-                        .into());
-                    }
+                    )
+                    .into());
                 }
                 copy_store(&mut s.backup, &s.store);
                 let stepped = s.call_model(|m, _, st, c| {

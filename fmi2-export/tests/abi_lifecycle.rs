@@ -84,7 +84,8 @@ fn every_message_is_passed_as_percent_s_with_the_instance_name() {
 fn illegal_call_sequences_log_and_leave_the_state() {
     let host = Host::new();
     let i = host.instantiate("seq");
-    let cases: Vec<(&str, Box<dyn Fn() -> fmi2Status>)> = vec![
+    type Case<'a> = (&'a str, Box<dyn Fn() -> fmi2Status + 'a>);
+    let cases: Vec<Case> = vec![
         (
             "fmi2DoStep in state Instantiated",
             Box::new(|| i.step(0.0, 0.1)),

@@ -91,28 +91,30 @@ pub(crate) fn check_real(v: &Variable, x: f64) -> Result<(), String> {
     if !x.is_finite() {
         return Err(format!("{} = {x} is not a finite number", v.name));
     }
-    if let VarKind::Real { min, max, .. } = v.kind {
-        if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-            return Err(format!(
-                "{} = {x} is outside its declared range {}",
-                v.name,
-                range(min, max)
-            ));
-        }
+    let VarKind::Real { min, max, .. } = v.kind else {
+        return Ok(());
+    };
+    if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+        return Err(format!(
+            "{} = {x} is outside its declared range {}",
+            v.name,
+            range(min, max)
+        ));
     }
     Ok(())
 }
 
 /// Whether `x` is an acceptable value of the Integer variable `v`: within min/max.
 pub(crate) fn check_integer(v: &Variable, x: i32) -> Result<(), String> {
-    if let VarKind::Integer { min, max, .. } = v.kind {
-        if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-            return Err(format!(
-                "{} = {x} is outside its declared range {}",
-                v.name,
-                range(min, max)
-            ));
-        }
+    let VarKind::Integer { min, max, .. } = v.kind else {
+        return Ok(());
+    };
+    if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+        return Err(format!(
+            "{} = {x} is outside its declared range {}",
+            v.name,
+            range(min, max)
+        ));
     }
     Ok(())
 }
