@@ -1,0 +1,485 @@
+//! Section 9.3: sliding-mode control with an adaptive fuzzy approximation of the unknown drift
+//! f(x) of the inverted pendulum (SPEC 3).
+//!
+//! ```text
+//! r = A sin(w t),  e = r - theta,  de = dr - dtheta,  s = n e + de          (n = 25)
+//! xi_k(e, de) = mu_l1(e) mu_l2(de) / sum mu mu,  k = 5 (l1 - 1) + l2        (25 rules)
+//! mu_l(x) = exp(-((x - c_l) / (pi/24))²),  c_l = -pi/6, -pi/12, 0, pi/12, pi/6
+//! f_hat = theta_f' xi,   theta_f' = -(1/gamma) s xi                          (gamma = 0.005)
+//! u = (-f_hat + ddr + n de + eta sgn(s)) / g_hat,   eta = 1 (t <= 1 s), 0.1 after
+//! ```
+//! g_hat = g(x1 = e), the book's code's reuse of the name x1 (SPEC 3.4), unless `ghat_mode = 2`.
+
+use crate::sign::sgn;
+use fmi2_export::{
+    Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
+    ModelResult, Real, RealArray, Store,
+};
+use fmu_plant::inverted_pendulum::PendulumParams;
+use fmu_plant::ode::rk4;
+use fuzzy_logic::approximator::{BasisFunctions, adaptive_rate, book_gaussian_sets_9_3};
+
+/// Number of fuzzy rules (5 sets on e times 5 on de), the length of theta_f.
+pub const RULES: usize = 25;
+
+/// `mode`: the book's law with the fuzzy estimate f_hat.
+pub const MODE_FUZZY: i32 = 1;
+/// `mode`: the extra baseline (not in the book): eq. (9.15) with the true f and g.
+pub const MODE_TRUE_MODEL: i32 = 2;
+/// `ghat_mode`: the book's g_hat = g(x1 = e).
+pub const GHAT_AT_ERROR: i32 = 1;
+/// `ghat_mode`: the corrected g_hat = g(theta).
+pub const GHAT_AT_ANGLE: i32 = 2;
+
+/// The 25-rule product-inference basis of section 9.3 over (e, de), no offset in the
+/// denominator (SPEC 3.3).
+pub fn basis_9_3() -> BasisFunctions {
+    BasisFunctions::new(vec![book_gaussian_sets_9_3(), book_gaussian_sets_9_3()], 0.0)
+}
+
+/// Handles to the controller's variables.
+#[derive(Copy, Clone, Debug)]
+pub struct Vars {
+    n: Real,
+    gamma: Real,
+    eta_initial: Real,
+    eta_final: Real,
+    eta_switch_time: Real,
+    ref_amp: Real,
+    ref_omega: Real,
+    g: Real,
+    mc: Real,
+    m: Real,
+    l: Real,
+    mode: Integer,
+    ghat_mode: Integer,
+    theta: Real,
+    dtheta: Real,
+    u: Real,
+    f_hat: Real,
+    s: Real,
+    e: Real,
+    theta_ref: Real,
+    theta_f: RealArray,
+}
+
+/// Parameters read at initialization.
+#[derive(Copy, Clone, Debug, PartialEq)]
+struct Params {
+    n: f64,
+    gamma: f64,
+    eta_initial: f64,
+    eta_final: f64,
+    eta_switch_time: f64,
+    ref_amp: f64,
+    ref_omega: f64,
+    plant: PendulumParams,
+    mode: i32,
+    ghat_mode: i32,
+}
+
+impl Params {
+    const BOOK: Params = Params {
+        n: 25.0,
+        gamma: 0.005,
+        eta_initial: 1.0,
+        eta_final: 0.1,
+        eta_switch_time: 1.0,
+        ref_amp: 0.1,
+        ref_omega: 1.0,
+        plant: PendulumParams { g: 9.8, mc: 1.0, m: 0.1, l: 0.5 },
+        mode: MODE_FUZZY,
+        ghat_mode: GHAT_AT_ERROR,
+    };
+
+    /// (r, dr, ddr) at `t`, rad, rad/s, rad/s².
+    fn reference(&self, t: f64) -> (f64, f64, f64) {
+        let (a, w) = (self.ref_amp, self.ref_omega);
+        let (sin, cos) = (w * t).sin_cos();
+        (a * sin, a * w * cos, -a * w * w * sin)
+    }
+
+    /// The switching gain eta at `t`: the book's code uses 1.0 up to 1 s and 0.1 after.
+    fn eta(&self, t: f64) -> f64 {
+        if t <= self.eta_switch_time { self.eta_initial } else { self.eta_final }
+    }
+}
+
+/// The `FuzzyApproxSMC` FMU model (section 9.3).
+#[derive(Debug)]
+pub struct FuzzyApproxSMC {
+    v: Vars,
+    p: Params,
+    basis: BasisFunctions,
+}
+
+/// Everything the law computes at one time from the measured state.
+#[derive(Copy, Clone, Debug)]
+struct Law {
+    r: f64,
+    e: f64,
+    s: f64,
+    f_hat: f64,
+    u: f64,
+}
+
+fn invalid(name: &str, value: impl ToString, reason: &str) -> ModelError {
+    ModelError::InvalidParameter { name: name.into(), value: value.to_string(), reason: reason.into() }
+}
+
+impl FuzzyApproxSMC {
+    fn read_parameters(&self, s: &Store) -> ModelResult<Params> {
+        let v = self.v;
+        let plant = PendulumParams { g: s[v.g], mc: s[v.mc], m: s[v.m], l: s[v.l] };
+        plant.check()?;
+        if !(s[v.gamma] > 0.0 && s[v.gamma].is_finite()) {
+            return Err(invalid("gamma", s[v.gamma], "the adaptation constant must be finite and > 0"));
+        }
+        for (name, r) in [
+            ("n", v.n),
+            ("eta_initial", v.eta_initial),
+            ("eta_final", v.eta_final),
+            ("eta_switch_time", v.eta_switch_time),
+            ("ref_amp", v.ref_amp),
+            ("ref_omega", v.ref_omega),
+        ] {
+            if !s[r].is_finite() {
+                return Err(invalid(name, s[r], "must be finite"));
+            }
+        }
+        let mode = s[v.mode];
+        if mode != MODE_FUZZY && mode != MODE_TRUE_MODEL {
+            return Err(invalid("mode", mode, "1 (fuzzy approximation of f, the book) or 2 (true-model baseline)"));
+        }
+        let ghat_mode = s[v.ghat_mode];
+        if ghat_mode != GHAT_AT_ERROR && ghat_mode != GHAT_AT_ANGLE {
+            return Err(invalid("ghat_mode", ghat_mode, "1 (book: g at x1 = e) or 2 (corrected: g at theta)"));
+        }
+        Ok(Params {
+            n: s[v.n],
+            gamma: s[v.gamma],
+            eta_initial: s[v.eta_initial],
+            eta_final: s[v.eta_final],
+            eta_switch_time: s[v.eta_switch_time],
+            ref_amp: s[v.ref_amp],
+            ref_omega: s[v.ref_omega],
+            plant,
+            mode,
+            ghat_mode,
+        })
+    }
+
+    /// The law at time `t` for the measured (theta, dtheta) and the parameters `theta_f`.
+    fn law(&self, t: f64, theta: f64, dtheta: f64, theta_f: &[f64]) -> ModelResult<Law> {
+        let p = &self.p;
+        let (r, dr, ddr) = p.reference(t);
+        let e = r - theta;
+        let de = dr - dtheta;
+        let s = p.n * e + de;
+        let (f_hat, g_hat) = if p.mode == MODE_TRUE_MODEL {
+            (p.plant.f(theta, dtheta), p.plant.gain(theta))
+        } else {
+            let mut xi = [0.0; RULES];
+            self.basis.eval(&[e, de], &mut xi);
+            let f_hat: f64 = theta_f.iter().zip(&xi).map(|(a, b)| a * b).sum();
+            let at = if p.ghat_mode == GHAT_AT_ERROR { e } else { theta };
+            (f_hat, p.plant.gain(at))
+        };
+        let u = (-f_hat + ddr + p.n * de + p.eta(t) * sgn(s)) / g_hat;
+        if !u.is_finite() {
+            return Err(ModelError::NonFinite {
+                what: format!("u (g_hat = {g_hat}, f_hat = {f_hat})"),
+                time: t,
+                hint: "g_hat is 0 when its angle is ±pi/2; check the inputs theta, dtheta".into(),
+            });
+        }
+        Ok(Law { r, e, s, f_hat, u })
+    }
+
+    /// theta_f' = -(1/gamma) s(tau) xi(tau) with the measured state held and the reference at
+    /// the stage time `tau`.
+    fn adaptation_rate(&self, tau: f64, theta: f64, dtheta: f64) -> [f64; RULES] {
+        let p = &self.p;
+        let (r, dr, _) = p.reference(tau);
+        let (e, de) = (r - theta, dr - dtheta);
+        let s = p.n * e + de;
+        let mut xi = [0.0; RULES];
+        self.basis.eval(&[e, de], &mut xi);
+        let mut rate = [0.0; RULES];
+        adaptive_rate(&xi, -1.0 / p.gamma, s, &mut rate);
+        rate
+    }
+}
+
+const SUMMARY: &str = "Sliding-mode tracking control of the single inverted pendulum with an \
+adaptive fuzzy approximation of its drift f(x) (Liu, <i>Advanced Sliding Mode Control for \
+Mechanical Systems</i>, Ch. 9, section 9.3). A 25-rule fuzzy system over the tracking error and \
+its rate estimates f; its 25 consequent parameters theta_f adapt online from the sliding \
+variable, so the law needs no model of f. The reference r = 0.1 sin t is generated inside; the \
+inputs are the measured angle and rate of any pendulum plant (SPEC 3: the book's plant has no \
+disturbance). <code>mode = 2</code> is an extra baseline that is <b>not in the book</b>: the \
+same law with the true f and g of the pendulum (eq. 9.15).";
+
+impl Model for FuzzyApproxSMC {
+    type Vars = Vars;
+
+    fn meta() -> ModelMeta {
+        ModelMeta {
+            model_identifier: "FuzzyApproxSMC",
+            description: "Sliding-mode control with adaptive fuzzy approximation of f(x) for the inverted pendulum (Liu Ch. 9, section 9.3)",
+            author: "fsmc-fmu project",
+            version: "1.0.0",
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 10.0,
+                step_size: 1e-3,
+                tolerance: None,
+            },
+            log_categories: &[],
+            documentation: Documentation {
+                book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
+                               section 9.3 (SPEC 3)",
+                summary: SUMMARY,
+                equations: &[
+                    "r = ref_amp sin(ref_omega t), dr and ddr analytically   (book: 0.1 sin t)",
+                    "e = r - theta,  de = dr - dtheta,  s = n e + de         (book code: n = 25)",
+                    "mu_l(x) = exp(-((x + pi/6 - (l-1) pi/12) / (pi/24))²), l = 1..5   (not gaussmf: no 1/2)",
+                    "xi_k = mu_l1(e) mu_l2(de) / sum_{l1,l2} mu_l1(e) mu_l2(de),  k = 5 (l1-1) + l2  (no +0.001)",
+                    "f_hat = theta_f' xi,   theta_f(0) = 0 (25 zeros)",
+                    "theta_f' = -(1/gamma) s xi                               (book code: gamma = 0.005)",
+                    "u = (-f_hat + ddr + n de + eta(t) sgn(s)) / g_hat,  sgn(0) = 0",
+                    "eta(t) = eta_initial (1.0) for t <= eta_switch_time (1 s), eta_final (0.1) after",
+                    "ghat_mode = 1: g_hat = g(x1 = e) (book code);  ghat_mode = 2: g_hat = g(theta)",
+                    "g(x) = (cos x1 / (mc + m)) / (l (4/3 - m cos² x1 / (mc + m)))   (SPEC A.1)",
+                    "mode = 2 (extra baseline, not in the book): f_hat = f(theta, dtheta), g_hat = g(theta)",
+                ],
+                coupling: "Direct feedthrough: u, f_hat, s and e depend on theta and dtheta at \
+                           the same communication point. Reproduces the book with a 1 ms step and \
+                           Gauss-Seidel coupling, plant outputs first (SPEC 6), the pendulum \
+                           plant with disturbance = 0.",
+                integration: "The 25 adaptive parameters theta_f are integrated over each \
+                              communication step [t, t + h] by one classical RK4 step with the \
+                              measured theta, dtheta held and the reference evaluated at the \
+                              stage times (SPEC 6). In mode 2 theta_f is not adapted.",
+                notes: &[
+                    "Text/code disagreements (SPEC 3.5), the code is followed: eta is 1.0 for \
+                     t <= 1 s and 0.1 after (text: 0.1); gamma = 0.005 (text: 0.05); \
+                     s = 25 e + de (the text's k1 = 20, k2 = 10 are not used); \
+                     theta_f(0) = 0 (the text's garbled '(0) = 0.1').",
+                    "The book's code evaluates g_hat at x1 = e, because it reuses the name x1 for \
+                     the tracking error (SPEC 3.4). This is the default (ghat_mode = 1) so the \
+                     book's result is reproduced; ghat_mode = 2 is the corrected g(theta).",
+                    "The output f_hat is the drift the law uses: theta_f' xi in mode 1, the true \
+                     f(theta, dtheta) in mode 2.",
+                    "Simulink's du/dt block for de is replaced by the measured rate dtheta \
+                     (SPEC conventions).",
+                ],
+            },
+            resources: &[],
+        }
+    }
+
+    fn declare(d: &mut Declarer) -> Vars {
+        let b = Params::BOOK;
+        let n = d.real("n").describe("sliding surface slope n in s = n e + de (book code: 25)").unit("1/s").parameter(b.n);
+        let gamma = d
+            .real("gamma")
+            .describe("adaptation constant gamma in theta_f' = -(1/gamma) s xi (book code: 0.005)")
+            .min(0.0)
+            .parameter(b.gamma);
+        let eta_initial = d
+            .real("eta_initial")
+            .describe("switching gain eta for t <= eta_switch_time (book code: 1.0)")
+            .unit("rad/s2")
+            .parameter(b.eta_initial);
+        let eta_final = d
+            .real("eta_final")
+            .describe("switching gain eta after eta_switch_time (book code: 0.1)")
+            .unit("rad/s2")
+            .parameter(b.eta_final);
+        let eta_switch_time = d
+            .real("eta_switch_time")
+            .describe("time at which eta drops from eta_initial to eta_final (book code: 1 s)")
+            .unit("s")
+            .parameter(b.eta_switch_time);
+        let ref_amp = d.real("ref_amp").describe("reference amplitude (book: 0.1)").unit("rad").parameter(b.ref_amp);
+        let ref_omega = d
+            .real("ref_omega")
+            .describe("reference angular frequency (book: 1)")
+            .unit("rad/s")
+            .parameter(b.ref_omega);
+        let p = b.plant;
+        let g = d.real("g").describe("gravity of the pendulum model for g_hat").unit("m/s2").min(0.0).parameter(p.g);
+        let mc = d.real("mc").describe("cart mass of the pendulum model").unit("kg").min(0.0).parameter(p.mc);
+        let m = d.real("m").describe("pole mass of the pendulum model").unit("kg").min(0.0).parameter(p.m);
+        let l = d.real("l").describe("pole half length of the pendulum model").unit("m").min(0.0).parameter(p.l);
+        let mode = d
+            .integer("mode")
+            .describe("1 fuzzy approximation of f (book), 2 true f and g (extra baseline, not in the book)")
+            .min(1)
+            .max(2)
+            .parameter(b.mode);
+        let ghat_mode = d
+            .integer("ghat_mode")
+            .describe("1 g_hat = g(x1 = e) as the book's code, 2 corrected g_hat = g(theta)")
+            .min(1)
+            .max(2)
+            .parameter(b.ghat_mode);
+        let theta = d.real("theta").describe("measured pole angle x1").unit("rad").input(0.0);
+        let dtheta = d.real("dtheta").describe("measured pole rate x2").unit("rad/s").input(0.0);
+        let both = [theta.into(), dtheta.into()];
+        let u = d.real("u").describe("control force u").unit("N").depends_on(&both).output();
+        let f_hat = d
+            .real("f_hat")
+            .describe("drift estimate f_hat used by the law (mode 2: the true f)")
+            .unit("rad/s2")
+            .depends_on(&both)
+            .output();
+        let s = d.real("s").describe("sliding variable s = n e + de").unit("rad/s").depends_on(&both).output();
+        let e = d.real("e").describe("tracking error e = r - theta").unit("rad").depends_on(&[theta.into()]).output();
+        let theta_ref = d.real("theta_ref").describe("reference angle r").unit("rad").depends_on(&[]).output();
+        let theta_f = d
+            .real_array("theta_f", RULES)
+            .describe("adaptive consequent parameters of the 25 rules, rule k = 5 (l1-1) + l2")
+            .unit("rad/s2")
+            .local(0.0);
+        Vars {
+            n,
+            gamma,
+            eta_initial,
+            eta_final,
+            eta_switch_time,
+            ref_amp,
+            ref_omega,
+            g,
+            mc,
+            m,
+            l,
+            mode,
+            ghat_mode,
+            theta,
+            dtheta,
+            u,
+            f_hat,
+            s,
+            e,
+            theta_ref,
+            theta_f,
+        }
+    }
+
+    fn new(vars: Vars, _ctx: &mut dyn Context) -> ModelResult<Self> {
+        Ok(FuzzyApproxSMC { v: vars, p: Params::BOOK, basis: basis_9_3() })
+    }
+
+    fn initialize(&mut self, t: f64, s: &mut Store, ctx: &mut dyn Context) -> ModelResult {
+        self.p = self.read_parameters(s)?;
+        self.outputs(t, s, ctx)
+    }
+
+    fn outputs(&mut self, t: f64, st: &mut Store, _ctx: &mut dyn Context) -> ModelResult {
+        let v = self.v;
+        let law = self.law(t, st[v.theta], st[v.dtheta], st.reals(v.theta_f))?;
+        st[v.u] = law.u;
+        st[v.f_hat] = law.f_hat;
+        st[v.s] = law.s;
+        st[v.e] = law.e;
+        st[v.theta_ref] = law.r;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, st: &mut Store, _ctx: &mut dyn Context) -> ModelResult {
+        if self.p.mode == MODE_TRUE_MODEL {
+            return Ok(());
+        }
+        let v = self.v;
+        let (theta, dtheta) = (st[v.theta], st[v.dtheta]);
+        let mut x0 = [0.0; RULES];
+        x0.copy_from_slice(st.reals(v.theta_f));
+        let x = rk4(|tau, _x: &[f64; RULES]| self.adaptation_rate(tau, theta, dtheta), t, x0, h, 1);
+        if !x.iter().all(|z| z.is_finite()) {
+            return Err(ModelError::NonFinite {
+                what: "the adaptive parameters theta_f".into(),
+                time: t + h,
+                hint: format!("check gamma = {} and the inputs theta = {theta}, dtheta = {dtheta}", self.p.gamma),
+            });
+        }
+        st.reals_mut(v.theta_f).copy_from_slice(&x);
+        Ok(())
+    }
+
+    fn restored(&mut self, s: &Store, _ctx: &mut dyn Context) -> ModelResult {
+        // A state saved before initialization may hold unchecked parameters: keep the book's
+        // then; initialization checks them again.
+        self.p = self.read_parameters(s).unwrap_or(Params::BOOK);
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2_export::testing::Runner;
+    use std::f64::consts::PI;
+
+    /// At (e, de) = (0, 0) only the middle sets are far from 0; xi of the centre rule
+    /// (l1 = l2 = 3, k = 13) is 1 / (sum_l exp(-(l-3)^2 4))^2 (independent closed form).
+    #[test]
+    fn centre_rule_weight_at_the_origin_is_the_closed_form() {
+        let mut xi = [0.0; RULES];
+        basis_9_3().eval(&[0.0, 0.0], &mut xi);
+        let row: f64 = (1..=5).map(|l| (-(((l - 3) as f64 * PI / 12.0) / (PI / 24.0)).powi(2)).exp()).sum();
+        assert!((xi[12] - 1.0 / (row * row)).abs() < 1e-15, "{}", xi[12]);
+        assert!((xi.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+    }
+
+    /// With theta_f = 0 the law is u = (ddr + n de + eta sgn s) / g(e); at t = 0 with the
+    /// pendulum at pi/60 at rest: r = 0, dr = 0.1, e = -pi/60, de = 0.1.
+    #[test]
+    fn initial_control_is_the_book_law_with_g_at_the_error() {
+        let mut r = Runner::<FuzzyApproxSMC>::new(None).unwrap();
+        r.set_real("theta", PI / 60.0);
+        r.initialize(0.0).unwrap();
+        let (e, de) = (-PI / 60.0, 0.1);
+        let s = 25.0 * e + de;
+        let g_at = |x: f64| (x.cos() / 1.1) / (0.5 * (4.0 / 3.0 - 0.1 * x.cos().powi(2) / 1.1));
+        let u = (25.0 * de + 1.0 * s.signum()) / g_at(e);
+        assert!((r.real("s") - s).abs() < 1e-15);
+        assert!((r.real("u") - u).abs() < 1e-12, "{} vs {u}", r.real("u"));
+        assert_eq!(r.real("f_hat"), 0.0);
+    }
+
+    /// One step of the adaptation with the state held: theta_f(h) = -(1/gamma) ∫ s xi dt;
+    /// for a tiny step this is -(h/gamma) s(0) xi(0).
+    #[test]
+    fn adaptation_follows_minus_s_xi_over_gamma() {
+        let mut r = Runner::<FuzzyApproxSMC>::new(None).unwrap();
+        r.set_real("theta", 0.02);
+        r.set_real("dtheta", -0.05);
+        r.initialize(0.0).unwrap();
+        let (e, de) = (-0.02, 0.1 + 0.05);
+        let s = 25.0 * e + de;
+        let mut xi = [0.0; RULES];
+        basis_9_3().eval(&[e, de], &mut xi);
+        let h = 1e-7;
+        r.step(h).unwrap();
+        for k in 0..RULES {
+            let got = r.real(&format!("theta_f[{}]", k + 1));
+            let want = -h / 0.005 * s * xi[k];
+            assert!((got - want).abs() < 1e-6 * want.abs().max(1e-12), "k = {k}: {got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn eta_schedule_drops_after_one_second() {
+        assert_eq!(Params::BOOK.eta(1.0), 1.0);
+        assert_eq!(Params::BOOK.eta(1.0 + 1e-9), 0.1);
+    }
+
+    #[test]
+    fn rejects_non_positive_gamma() {
+        let mut r = Runner::<FuzzyApproxSMC>::new(None).unwrap();
+        r.set_real("gamma", 0.0);
+        assert!(matches!(r.initialize(0.0), Err(ModelError::InvalidParameter { ref name, .. }) if name == "gamma"));
+    }
+}

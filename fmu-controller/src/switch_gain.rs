@@ -1,0 +1,499 @@
+//! Section 9.2: sliding-mode control of a servo with fuzzy regulation of the switching gain
+//! (SPEC 2).
+//!
+//! ```text
+//! theta_d = A sin(w t),  e = theta_d - theta,  de = dtheta_d - dtheta,  s = c e + de
+//! u = (-f + ddtheta_d + c de + K sgn(s)) / b,   f = -a dtheta
+//! mode 1: K = D + eta                                   (conventional, 201)
+//! mode 2: K = |G Kint| + eta,  Kint' = dK,  dK = evalfis(s sdot, smc_fuzz)
+//! sdot_k = (s_k - s_{k-1}) / (t_k - t_{k-1}),  sdot_0 = 0   (backward difference, SPEC 2.7)
+//! ```
+
+use crate::sign::sgn;
+use fmi2_export::{
+    Context, DefaultExperiment, Declarer, Documentation, Integer, LogLevel, Model, ModelError,
+    ModelMeta, ModelResult, Real, Resource, Store, Str,
+};
+use fuzzy_logic::{Evaluator, Fis};
+use std::path::{Path, PathBuf};
+
+/// The 9.2 rule base `smc_fuzz` (SPEC 2.4), as MATLAB's `writefis` writes it.
+pub const SMC_FUZZ_FIS: &str = include_str!("../resources/smc_fuzz.fis");
+/// File name of the bundled rule base in the FMU's `resources/`.
+pub const SMC_FUZZ_FIS_NAME: &str = "smc_fuzz.fis";
+/// The files shipped in the FMU's `resources/`.
+const RESOURCES: &[Resource] =
+    &[Resource { name: SMC_FUZZ_FIS_NAME, contents: SMC_FUZZ_FIS.as_bytes() }];
+
+/// `mode`: the conventional law, K = D + eta.
+pub const MODE_CONVENTIONAL: i32 = 1;
+/// `mode`: the fuzzy switching-gain regulation.
+pub const MODE_FUZZY: i32 = 2;
+
+/// The loaded rule base with its evaluation buffers.
+#[derive(Debug)]
+struct RuleBase {
+    /// The `fis_file` value it was loaded for ("" = the bundled file).
+    source: String,
+    fis: Fis,
+    evaluator: Evaluator,
+}
+
+impl RuleBase {
+    /// Load the rule base named by `fis_file`, as the book's `readfis('smc_fuzz')`: "" is the
+    /// bundled `resources/smc_fuzz.fis` (or, without a resource folder from the host, the copy
+    /// compiled into the binary); otherwise an absolute path or one relative to `resources/`.
+    fn load(fis_file: &str, ctx: &mut dyn Context) -> ModelResult<RuleBase> {
+        let (path, text) = if fis_file.is_empty() {
+            match ctx.resource(SMC_FUZZ_FIS_NAME) {
+                Some(p) if p.is_file() => (p.display().to_string(), read(&p)?),
+                _ => {
+                    ctx.log(
+                        LogLevel::Info,
+                        crate::LOG_RULE_BASE,
+                        "no resources/smc_fuzz.fis from the host; using the copy built into the FMU",
+                    );
+                    (format!("(built-in) {SMC_FUZZ_FIS_NAME}"), SMC_FUZZ_FIS.to_string())
+                }
+            }
+        } else {
+            let p = PathBuf::from(fis_file);
+            let p = if p.is_absolute() {
+                p
+            } else {
+                ctx.resource(fis_file).ok_or_else(|| ModelError::Resource {
+                    path: fis_file.to_string(),
+                    reason: "a relative fis_file is looked up in the FMU's resources folder, but \
+                             the host gave no resource location; give an absolute path"
+                        .into(),
+                })?
+            };
+            (p.display().to_string(), read(&p)?)
+        };
+        let fis = fuzzy_logic::parse_fis(&text)
+            .map_err(|e| ModelError::Resource { path: path.clone(), reason: e.to_string() })?;
+        if fis.inputs.len() != 1 || fis.outputs.len() != 1 {
+            return Err(ModelError::Resource {
+                path,
+                reason: format!(
+                    "the rule base '{}' has {} input(s) and {} output(s); this controller needs 1 and 1 (s*sdot -> dK)",
+                    fis.name,
+                    fis.inputs.len(),
+                    fis.outputs.len()
+                ),
+            });
+        }
+        ctx.log(LogLevel::Info, crate::LOG_RULE_BASE, &format!("rule base '{}' loaded from {path}", fis.name));
+        let evaluator = Evaluator::new(&fis);
+        Ok(RuleBase { source: fis_file.to_string(), fis, evaluator })
+    }
+
+    /// dK = evalfis(x). When no rule fires the output is the middle of the output range, as
+    /// MATLAB's evalfis gives, and a warning is logged.
+    fn eval(&mut self, x: f64, t: f64, ctx: &mut dyn Context) -> ModelResult<f64> {
+        let mut out = [0.0];
+        let report = self
+            .evaluator
+            .try_eval(&self.fis, &[x], &mut out)
+            .map_err(|e| ModelError::Other(format!("rule base '{}' at t = {t} s: {e}", self.fis.name)))?;
+        if !report.any_rule_fired {
+            ctx.warn(&format!(
+                "t = {t} s: no rule of '{}' fires for s*sdot = {x}; dK set to the middle of its range ({}), as MATLAB's evalfis does",
+                self.fis.name, out[0]
+            ));
+        }
+        Ok(out[0])
+    }
+}
+
+fn read(p: &Path) -> ModelResult<String> {
+    std::fs::read_to_string(p)
+        .map_err(|e| ModelError::Resource { path: p.display().to_string(), reason: e.to_string() })
+}
+
+/// Handles to the controller's variables.
+#[derive(Copy, Clone, Debug)]
+pub struct Vars {
+    c: Real,
+    a: Real,
+    b: Real,
+    d_bound: Real,
+    eta: Real,
+    gain: Real,
+    mode: Integer,
+    ref_amp: Real,
+    ref_omega: Real,
+    fis_file: Str,
+    theta: Real,
+    dtheta: Real,
+    u: Real,
+    s: Real,
+    k: Real,
+    sdot: Real,
+    dk: Real,
+    e: Real,
+    theta_ref: Real,
+    k_int: Real,
+    s_prev: Real,
+    h_prev: Real,
+}
+
+/// Parameters read at initialization.
+#[derive(Copy, Clone, Debug, PartialEq)]
+struct Params {
+    c: f64,
+    a: f64,
+    b: f64,
+    d_bound: f64,
+    eta: f64,
+    gain: f64,
+    mode: i32,
+    ref_amp: f64,
+    ref_omega: f64,
+}
+
+impl Params {
+    const BOOK: Params = Params {
+        c: 150.0,
+        a: 25.0,
+        b: 133.0,
+        d_bound: 200.0,
+        eta: 1.0,
+        gain: 400.0,
+        mode: MODE_FUZZY,
+        ref_amp: 1.0,
+        ref_omega: 2.0 * std::f64::consts::PI,
+    };
+}
+
+/// Everything the law computes at one communication point.
+#[derive(Copy, Clone, Debug)]
+struct Law {
+    theta_d: f64,
+    e: f64,
+    s: f64,
+    sdot: f64,
+    dk: f64,
+    k: f64,
+    u: f64,
+}
+
+/// The `FuzzySwitchGainSMC` FMU model (section 9.2).
+#[derive(Debug)]
+pub struct FuzzySwitchGainSMC {
+    v: Vars,
+    p: Params,
+    rules: Option<RuleBase>,
+}
+
+fn invalid(name: &str, value: impl ToString, reason: &str) -> ModelError {
+    ModelError::InvalidParameter { name: name.into(), value: value.to_string(), reason: reason.into() }
+}
+
+impl FuzzySwitchGainSMC {
+    fn read_parameters(&self, s: &Store) -> ModelResult<Params> {
+        let v = self.v;
+        let mode = s[v.mode];
+        if mode != MODE_CONVENTIONAL && mode != MODE_FUZZY {
+            return Err(invalid("mode", mode, "1 (conventional, K = D + eta) or 2 (fuzzy K)"));
+        }
+        for (name, r) in [("c", v.c), ("a", v.a), ("ref_amp", v.ref_amp), ("ref_omega", v.ref_omega)] {
+            if !s[r].is_finite() {
+                return Err(invalid(name, s[r], "must be finite"));
+            }
+        }
+        for (name, r) in [("D", v.d_bound), ("eta", v.eta), ("G", v.gain)] {
+            if !(s[r] >= 0.0 && s[r].is_finite()) {
+                return Err(invalid(name, s[r], "must be finite and >= 0"));
+            }
+        }
+        if !(s[v.b] != 0.0 && s[v.b].is_finite()) {
+            return Err(invalid("b", s[v.b], "the input gain must be finite and non-zero"));
+        }
+        Ok(Params {
+            c: s[v.c],
+            a: s[v.a],
+            b: s[v.b],
+            d_bound: s[v.d_bound],
+            eta: s[v.eta],
+            gain: s[v.gain],
+            mode,
+            ref_amp: s[v.ref_amp],
+            ref_omega: s[v.ref_omega],
+        })
+    }
+
+    /// Load the rule base named by `fis_file` unless it is already loaded.
+    fn load_rules(&mut self, s: &Store, ctx: &mut dyn Context) -> ModelResult {
+        let wanted = &s[self.v.fis_file];
+        if self.rules.as_ref().is_none_or(|r| &r.source != wanted) {
+            self.rules = None;
+            self.rules = Some(RuleBase::load(wanted, ctx)?);
+        }
+        Ok(())
+    }
+
+    /// The law at time `t` from the inputs and the locals (Kint, s_prev, h_prev) in `st`.
+    fn law(&mut self, t: f64, st: &Store, ctx: &mut dyn Context) -> ModelResult<Law> {
+        let (v, p) = (self.v, self.p);
+        let (sin, cos) = (p.ref_omega * t).sin_cos();
+        let theta_d = p.ref_amp * sin;
+        let dtheta_d = p.ref_amp * p.ref_omega * cos;
+        let ddtheta_d = -p.ref_amp * p.ref_omega * p.ref_omega * sin;
+        let (theta, dtheta) = (st[v.theta], st[v.dtheta]);
+        let e = theta_d - theta;
+        let de = dtheta_d - dtheta;
+        let s = p.c * e + de;
+        // Simulink's du/dt block over the major steps: a backward difference over the last
+        // communication step, 0 before the first step (SPEC 2.7).
+        let h_prev = st[v.h_prev];
+        let sdot = if h_prev > 0.0 { (s - st[v.s_prev]) / h_prev } else { 0.0 };
+        // Loaded already, except after a restored state whose file did not load: say why now.
+        self.load_rules(st, ctx)?;
+        let dk = match self.rules.as_mut() {
+            Some(rb) => rb.eval(s * sdot, t, ctx)?,
+            None => return Err(ModelError::Other("the rule base smc_fuzz is not loaded".into())),
+        };
+        let k = match p.mode {
+            MODE_FUZZY => (p.gain * st[v.k_int]).abs() + p.eta,
+            _ => p.d_bound + p.eta,
+        };
+        // f = -a x2 with x2 = dtheta_d - de = dtheta, as the book's code computes it.
+        let f = -p.a * dtheta;
+        let u = (-f + ddtheta_d + p.c * de + k * sgn(s)) / p.b;
+        if !(u.is_finite() && sdot.is_finite()) {
+            return Err(ModelError::NonFinite {
+                what: format!("u (s = {s}, sdot = {sdot}, K = {k})"),
+                time: t,
+                hint: "check the inputs theta, dtheta and the communication step".into(),
+            });
+        }
+        Ok(Law { theta_d, e, s, sdot, dk, k, u })
+    }
+}
+
+const SUMMARY: &str = "Sliding-mode tracking control of a servo with fuzzy regulation of the \
+switching gain (Liu, <i>Advanced Sliding Mode Control for Mechanical Systems</i>, Ch. 9, \
+section 9.2). A one-input Mamdani system maps s·ṡ to a gain rate ΔK (\"if s·ṡ &gt; 0 increase \
+K, if s·ṡ &lt; 0 decrease K\"); its integral, scaled by G, sets the switching gain K, which \
+then follows the size of the load disturbance instead of being fixed at its bound. \
+<code>mode = 1</code> is the book's conventional law K = D + η = 201 (Figs 9.15 and 9.16), \
+<code>mode = 2</code> the fuzzy law (Figs 9.12 to 9.14). The reference θ_d = sin(2πt) is \
+generated inside; the inputs are the servo's measured angle and rate.";
+
+impl Model for FuzzySwitchGainSMC {
+    type Vars = Vars;
+
+    fn meta() -> ModelMeta {
+        ModelMeta {
+            model_identifier: "FuzzySwitchGainSMC",
+            description: "Sliding-mode control with fuzzy switching-gain regulation for a servo (Liu Ch. 9, section 9.2)",
+            author: "fsmc-fmu project",
+            version: "1.0.0",
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 10.0,
+                step_size: 1e-3,
+                tolerance: None,
+            },
+            log_categories: &[(crate::LOG_RULE_BASE, "Loading and evaluating the fuzzy rule base")],
+            documentation: Documentation {
+                book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
+                               section 9.2 (SPEC 2)",
+                summary: SUMMARY,
+                equations: &[
+                    "theta_d = ref_amp sin(ref_omega t)   (book: sin(2 pi t)); its derivatives analytically",
+                    "e = theta_d - theta,  de = dtheta_d - dtheta,  s = c e + de      (book: c = 150)",
+                    "u = (-f + ddtheta_d + c de + K sgn(s)) / b,  f = -a dtheta       (book: a = 25, b = 133)",
+                    "mode = 1: K = D + eta                                            (book: 200 + 1)",
+                    "mode = 2: K = |G Kint| + eta,  dKint/dt = dK                     (book: G = 400, eta = 1, Kint(0) = 0)",
+                    "          dK = evalfis(s sdot, smc_fuzz)",
+                    "sdot at t_k = (s(t_k) - s(t_{k-1})) / (t_k - t_{k-1}),  sdot = 0 at the first point",
+                    "smc_fuzz: sds in [-15, 15]: NB = zmf[-15 -5], NM = trimf[-15 -10 0], Z = trimf[-10 0 10],",
+                    "          PM = trimf[0 10 15], PB = smf[5 15]",
+                    "          dk in [-1.5, 1.5]: NB = zmf[-1.5 -0.5], NM = trimf[-1 -0.5 0], Z = trimf[-0.5 0 0.5],",
+                    "          PM = trimf[0 0.5 1], PB = smf[0.5 1.5]",
+                    "          rules NB->NB, NM->NM, Z->Z, PM->PM, PB->PB; min/min/max, centroid, 101 points",
+                ],
+                coupling: "Communication step 1 ms, Gauss-Seidel, plant outputs first (SPEC 6): \
+                           u, s, sdot and dK depend directly on theta and dtheta at the same \
+                           point; K depends on no input (it is a state). <b>The fuzzy result \
+                           depends on the step</b> (SPEC 2.7): with s-dot as a backward \
+                           difference over the 1 ms communication step, K follows the \
+                           disturbance E as the book shows (K(5 s) ≈ 200); with the exact s-dot \
+                           or in the continuous-time limit it does not. Compare 9.2 runs only \
+                           at the same step. The conventional law (mode 1) does not depend on \
+                           the step this way.",
+                integration: "Kint is advanced over each communication step [t, t + h] with dK \
+                              held at its value at t (Kint += h dK, which is also what RK4 gives \
+                              for a held rate), matching the Integrator block fed by a signal \
+                              that changes only at the major steps. In mode 1 Kint is not \
+                              advanced.",
+                notes: &[
+                    "s-dot semantics (SPEC 2.7): the book's Simulink model forms s-dot with a \
+                     du/dt block, i.e. a backward difference across the solver's major steps, \
+                     0 at t = 0. Here it is the backward difference over the communication \
+                     step, from the locals s_prev and h_prev (part of the FMU state, so \
+                     get/set FMU state and rollback keep it consistent). The true derivative \
+                     s-dot = -K sgn(s) - E needs the unknown disturbance E, so no 'exact s-dot' \
+                     option is offered; without E it would be -K sgn(s), which makes s·s-dot \
+                     = -K|s| <= 0 and only ever lowers K.",
+                    "Text/code disagreement (SPEC 2.1): the plant adds E unscaled; the \
+                     conventional K = 201 is chosen to exceed max |E| = 200.",
+                    "K = |G Kint| + eta: the abs() is in the book's code (K = abs(u(3)) + xite).",
+                    "The rule table R1 to R5 is lost in the OCR; it is taken from the book's \
+                     code (two copies agree). The rule base is read at initialization from \
+                     resources/smc_fuzz.fis, as the book's readfis does; the String parameter \
+                     fis_file names another .fis file (absolute, or relative to resources/). \
+                     A file that does not parse fails initialization with the parser's \
+                     line-numbered message.",
+                    "MATLAB semantics: s·s-dot is not clipped to [-15, 15] (same result: the \
+                     outer sets saturate).",
+                    "Simulink's du/dt block for de is replaced by the measured rate dtheta \
+                     (SPEC conventions).",
+                ],
+            },
+            resources: RESOURCES,
+        }
+    }
+
+    fn declare(d: &mut Declarer) -> Vars {
+        let b = Params::BOOK;
+        let c = d.real("c").describe("sliding surface slope c (book: 150)").unit("1/s").parameter(b.c);
+        let a = d.real("a").describe("nominal viscous coefficient a, f = -a dtheta (book: 25)").unit("1/s").parameter(b.a);
+        let bb = d.real("b").describe("nominal input gain b (book: 133)").parameter(b.b);
+        let d_bound = d
+            .real("D")
+            .describe("disturbance bound D of the conventional law K = D + eta (book: 200)")
+            .unit("rad/s2")
+            .min(0.0)
+            .parameter(b.d_bound);
+        let eta = d.real("eta").describe("switching margin eta (book: 1)").unit("rad/s2").min(0.0).parameter(b.eta);
+        let gain = d
+            .real("G")
+            .describe("gain G on the integral of dK, K = |G Kint| + eta (book: 400)")
+            .min(0.0)
+            .parameter(b.gain);
+        let mode = d
+            .integer("mode")
+            .describe("1 conventional K = D + eta, 2 fuzzy switching-gain regulation")
+            .min(1)
+            .max(2)
+            .parameter(b.mode);
+        let ref_amp = d.real("ref_amp").describe("reference amplitude (book: 1)").unit("rad").parameter(b.ref_amp);
+        let ref_omega = d
+            .real("ref_omega")
+            .describe("reference angular frequency (book: 2 pi, i.e. 1 Hz)")
+            .unit("rad/s")
+            .parameter(b.ref_omega);
+        let fis_file = d
+            .string("fis_file")
+            .describe("rule base file; empty: the bundled resources/smc_fuzz.fis")
+            .parameter("");
+        let theta = d.real("theta").describe("measured servo angle").unit("rad").input(0.0);
+        let dtheta = d.real("dtheta").describe("measured servo rate").unit("rad/s").input(0.0);
+        let both = [theta.into(), dtheta.into()];
+        let u = d.real("u").describe("control input u").depends_on(&both).output();
+        let s = d.real("s").describe("sliding variable s = c e + de").unit("rad/s").depends_on(&both).output();
+        let k = d
+            .real("K")
+            .describe("switching gain K (a state in mode 2, D + eta in mode 1)")
+            .unit("rad/s2")
+            .depends_on(&[])
+            .output();
+        let sdot = d
+            .real("sdot")
+            .describe("s-dot: backward difference of s over the last communication step (0 at the first point)")
+            .unit("rad/s2")
+            .depends_on(&both)
+            .output();
+        let dk = d
+            .real("dK")
+            .describe("gain rate dK = evalfis(s sdot, smc_fuzz)")
+            .unit("1/s")
+            .depends_on(&both)
+            .output();
+        let e = d.real("e").describe("tracking error e = theta_d - theta").unit("rad").depends_on(&[theta.into()]).output();
+        let theta_ref = d.real("theta_ref").describe("reference angle theta_d").unit("rad").depends_on(&[]).output();
+        let k_int = d.real("Kint").describe("integral of dK (the book's Integrator block, IC 0)").local(0.0);
+        let s_prev = d
+            .real("s_prev")
+            .describe("s at the previous communication point (memory of the du/dt block)")
+            .unit("rad/s")
+            .local(0.0);
+        let h_prev = d
+            .real("h_prev")
+            .describe("length of the previous communication step; 0 before the first step (then sdot = 0)")
+            .unit("s")
+            .local(0.0);
+        Vars {
+            c,
+            a,
+            b: bb,
+            d_bound,
+            eta,
+            gain,
+            mode,
+            ref_amp,
+            ref_omega,
+            fis_file,
+            theta,
+            dtheta,
+            u,
+            s,
+            k,
+            sdot,
+            dk,
+            e,
+            theta_ref,
+            k_int,
+            s_prev,
+            h_prev,
+        }
+    }
+
+    fn new(vars: Vars, _ctx: &mut dyn Context) -> ModelResult<Self> {
+        Ok(FuzzySwitchGainSMC { v: vars, p: Params::BOOK, rules: None })
+    }
+
+    fn initialize(&mut self, t: f64, s: &mut Store, ctx: &mut dyn Context) -> ModelResult {
+        self.p = self.read_parameters(s)?;
+        self.load_rules(s, ctx)?;
+        self.outputs(t, s, ctx)
+    }
+
+    fn outputs(&mut self, t: f64, st: &mut Store, ctx: &mut dyn Context) -> ModelResult {
+        let v = self.v;
+        let law = self.law(t, st, ctx)?;
+        st[v.u] = law.u;
+        st[v.s] = law.s;
+        st[v.k] = law.k;
+        st[v.sdot] = law.sdot;
+        st[v.dk] = law.dk;
+        st[v.e] = law.e;
+        st[v.theta_ref] = law.theta_d;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, st: &mut Store, ctx: &mut dyn Context) -> ModelResult {
+        let v = self.v;
+        // Recomputed from the held inputs: the master may step without reading the outputs.
+        let law = self.law(t, st, ctx)?;
+        if self.p.mode == MODE_FUZZY {
+            st[v.k_int] += h * law.dk;
+        }
+        st[v.s_prev] = law.s;
+        st[v.h_prev] = h;
+        Ok(())
+    }
+
+    fn restored(&mut self, s: &Store, ctx: &mut dyn Context) -> ModelResult {
+        // The rule base follows the fis_file parameter of the restored store; a file that no
+        // longer loads is reported when the outputs are next needed.
+        self.p = self.read_parameters(s).unwrap_or(Params::BOOK);
+        if self.load_rules(s, ctx).is_err() {
+            self.rules = None;
+        }
+        Ok(())
+    }
+}
