@@ -15,5 +15,8 @@ pub fn models() -> Vec<Entry> {
     vec![
         entry::<fmu_plant::InvertedPendulum>("InvertedPendulum"),
         entry::<fmu_plant::ServoPlant>("ServoPlant"),
+        entry::<fmu_controller::FuzzyEquivalentSMC>("FuzzyEquivalentSMC"),
+        entry::<fmu_controller::FuzzySwitchGainSMC>("FuzzySwitchGainSMC"),
+        entry::<fmu_controller::FuzzyApproxSMC>("FuzzyApproxSMC"),
     ]
 }
