@@ -506,3 +506,5 @@ pub(crate) fn status_name(status: RawStatus) -> &'static str {
 pub(crate) const OK: RawStatus = sys::fmi2Status_fmi2OK;
 /// fmi2Warning.
 pub(crate) const WARNING: RawStatus = sys::fmi2Status_fmi2Warning;
+/// fmi2Discard.
+pub(crate) const DISCARD: RawStatus = sys::fmi2Status_fmi2Discard;

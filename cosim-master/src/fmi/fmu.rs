@@ -256,7 +256,11 @@ impl Instance {
             instance: self.name.clone(),
             fmu: self.fmu.description().co_simulation.model_identifier.clone(),
             call: call.to_string(),
-            status: ffi::status_name(status).to_string(),
+            status: if status == ffi::DISCARD {
+                "fmi2Discard (the FMU could not complete the call; a fixed-step master cannot retry it)".to_string()
+            } else {
+                ffi::status_name(status).to_string()
+            },
             log: log.iter().map(format_message).collect(),
         })
     }
