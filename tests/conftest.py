@@ -21,8 +21,9 @@ sys.path.insert(0, str(SCRIPTS))
 
 from fsmc_tools.results import Result, read_csv  # noqa: E402
 
-FMU_DIR = REPO / "target" / "fmu"
-SYSTEMS_DIR = REPO / "systems"
+# FSMC_FMU_DIR / FSMC_SYSTEMS_DIR point the tests at other builds (default: this checkout's)
+FMU_DIR = Path(os.environ.get("FSMC_FMU_DIR", REPO / "target" / "fmu"))
+SYSTEMS_DIR = Path(os.environ.get("FSMC_SYSTEMS_DIR", REPO / "systems"))
 BUILD_HINT = "run scripts/build-fmus first"
 
 
@@ -37,7 +38,7 @@ def system_dirs() -> list[Path]:
 
 
 def _ids(paths: list[Path]) -> list[str]:
-    return [p.stem if p.suffix else p.name for p in paths]
+    return [p.stem if p.is_file() else p.name for p in paths]
 
 
 def pytest_generate_tests(metafunc):
