@@ -3,6 +3,7 @@
 //!
 //! - [`inverted_pendulum`]: SPEC A.1, the plant of 9.1, 9.3 and 9.5;
 //! - [`servo`]: SPEC 2.1, the servo plant of 9.2;
+//! - [`two_link_manipulator`]: SPEC 4.1, the plant of 9.4;
 //! - [`ode`]: the fixed-step integrators the models use over a communication step.
 //!
 //! The dynamics are public so that model-based controllers use the same equations.
@@ -11,7 +12,9 @@
 
 pub mod inverted_pendulum;
 pub mod ode;
+pub mod two_link_manipulator;
 pub mod servo;
 
 pub use inverted_pendulum::InvertedPendulum;
+pub use two_link_manipulator::TwoLinkManipulator;
 pub use servo::ServoPlant;

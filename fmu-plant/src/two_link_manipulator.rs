@@ -1,0 +1,678 @@
+//! Two-link planar manipulator with viscous and Coulomb joint friction (SPEC 4.1), the plant of
+//! section 9.4 (adaptive fuzzy friction compensation).
+//!
+//! ```text
+//! H(q) q'' + C(q, q') q' + G(q) + F(q') = tau
+//! H11 = (m1+m2) r1² + m2 r2² + 2 m2 r1 r2 cos q2
+//! H12 = H21 = m2 r2² + m2 r1 r2 cos q2,   H22 = m2 r2²
+//! C12 = m2 r1 sin q2
+//! C   = [ -C12 q2', -C12 (q1'+q2') ;  C12 q1, 0 ]           (book code: POSITION q1 in C21)
+//! G   = [ (m1+m2) r1 cos q2 + m2 r2 cos(q1+q2) ;  m2 r2 cos(q1+q2) ]   (book code: cos q2, no g)
+//! F_i = kv_i q_i' + kc_i sgn(q_i'),   kv = 15, kc = 6 (MATLAB sign: 0 at 0)
+//! ```
+//!
+//! The book's code (`MIMO_Tong_plant`) writes C21 and G as above; the plant and the controller
+//! of 9.4 both use them, so the closed loop is self-consistent (SPEC 4.1). The Integer
+//! parameter `physical` = 1 selects the textbook-correct terms instead:
+//! C12 = m2 r1 r2 sin q2 (the Christoffel symbols of this H; the code drops r2), C21 = C12 q1',
+//! G1 = (m1+m2) r1 g cos q1 + m2 r2 g cos(q1+q2), G2 = m2 r2 g cos(q1+q2).
+//! A controller must use the same convention as the plant (see
+//! `fmu_controller::friction_compensation`).
+
+use crate::ode::rk4;
+use fmi2_export::{
+    Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
+    ModelResult, Real, Store,
+};
+use nalgebra::{Matrix2, Vector2};
+
+/// MATLAB `sign`: −1, 0 or +1, and 0 at ±0 (Rust's `f64::signum` gives ±1 at ±0). NaN stays NaN.
+pub fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        x // ±0 (returned as 0) or NaN
+    }
+}
+
+/// Which Coriolis and gravity terms the model uses (Integer parameter `physical`).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub enum Convention {
+    /// 0: the book's code: C21 = C12·q1 (position), G with cos q2 and no g (SPEC 4.1).
+    #[default]
+    BookCode,
+    /// 1: the physically correct terms: C12 = m2 r1 r2 sin q2 (the book's code drops r2),
+    /// C21 = C12·q1', G1 = (m1+m2) r1 g cos q1 + m2 r2 g
+    /// cos(q1+q2), G2 = m2 r2 g cos(q1+q2).
+    Physical,
+}
+
+impl Convention {
+    /// The convention selected by the Integer parameter `physical` (0 or 1).
+    pub fn from_parameter(name: &str, value: i32) -> ModelResult<Self> {
+        match value {
+            0 => Ok(Convention::BookCode),
+            1 => Ok(Convention::Physical),
+            other => Err(ModelError::InvalidParameter {
+                name: name.into(),
+                value: other.to_string(),
+                reason: "0 (book code: C21 = C12*q1, G with cos q2 and no g) or \
+                         1 (physical: C12 = m2 r1 r2 sin q2, C21 = C12*dq1, G with g cos q1)"
+                    .into(),
+            }),
+        }
+    }
+}
+
+/// Rigid-body parameters of the manipulator (SPEC 4.1).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct ManipulatorParams {
+    /// Length of link 1, r1, m.
+    pub r1: f64,
+    /// Length of link 2, r2, m.
+    pub r2: f64,
+    /// Mass of link 1, m1, kg.
+    pub m1: f64,
+    /// Mass of link 2, m2, kg.
+    pub m2: f64,
+    /// Gravitational acceleration, m/s²; used only by [`Convention::Physical`].
+    pub g: f64,
+    /// Coriolis and gravity terms.
+    pub convention: Convention,
+}
+
+impl Default for ManipulatorParams {
+    /// The book's values: r1 = 1, r2 = 0.8, m1 = 1, m2 = 1.5, g = 9.8, book-code convention.
+    fn default() -> Self {
+        ManipulatorParams { r1: 1.0, r2: 0.8, m1: 1.0, m2: 1.5, g: 9.8, convention: Convention::BookCode }
+    }
+}
+
+/// The joint friction F_i(q_i') = kv_i q_i' + kc_i sgn(q_i') of both joints (SPEC 4.1).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Friction {
+    /// Viscous coefficients kv_1, kv_2, N·m·s/rad (book: 15).
+    pub viscous: [f64; 2],
+    /// Coulomb levels kc_1, kc_2, N·m (book: 6).
+    pub coulomb: [f64; 2],
+}
+
+impl Default for Friction {
+    /// The book's values: 15 q' + 6 sgn(q') on both joints.
+    fn default() -> Self {
+        Friction { viscous: [15.0, 15.0], coulomb: [6.0, 6.0] }
+    }
+}
+
+impl Friction {
+    /// Friction torques, N·m, at joint rates `dq` (rad/s). sgn is MATLAB `sign` (0 at 0).
+    pub fn torque(&self, dq: Vector2<f64>) -> Vector2<f64> {
+        Vector2::new(
+            self.viscous[0] * dq[0] + self.coulomb[0] * sgn(dq[0]),
+            self.viscous[1] * dq[1] + self.coulomb[1] * sgn(dq[1]),
+        )
+    }
+}
+
+/// The mass matrix H(q) is not invertible (or not finite) at this configuration.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("the mass matrix H(q) is singular or not finite at q2 = {q2} rad (det = {det})")]
+pub struct SingularMassMatrix {
+    /// Elbow angle q2, rad.
+    pub q2: f64,
+    /// det H = m2 r1² r2² (m1 + m2 sin² q2), kg²·m⁴.
+    pub det: f64,
+}
+
+impl ManipulatorParams {
+    /// The mass matrix H(q), kg·m², which depends on the elbow angle `q2` (rad) only.
+    pub fn mass_matrix(&self, q2: f64) -> Matrix2<f64> {
+        let (m1, m2, r1, r2) = (self.m1, self.m2, self.r1, self.r2);
+        let c2 = q2.cos();
+        let h11 = (m1 + m2) * r1 * r1 + m2 * r2 * r2 + 2.0 * m2 * r1 * r2 * c2;
+        let h12 = m2 * r2 * r2 + m2 * r1 * r2 * c2;
+        let h22 = m2 * r2 * r2;
+        Matrix2::new(h11, h12, h12, h22)
+    }
+
+    /// The Coriolis/centripetal matrix C(q, q'), kg·m²/s, at positions `q` (rad) and rates
+    /// `dq` (rad/s). With [`Convention::BookCode`] the (2,1) entry is C12·q1 (the position).
+    ///
+    /// The book's code writes C12 = m2 r1 sin q2; the Christoffel symbols of this H give
+    /// m2 r1 r2 sin q2, which [`Convention::Physical`] uses (then H' − 2C is skew-symmetric).
+    pub fn coriolis(&self, q: Vector2<f64>, dq: Vector2<f64>) -> Matrix2<f64> {
+        let (c12, c21) = match self.convention {
+            Convention::BookCode => {
+                let c12 = self.m2 * self.r1 * q[1].sin();
+                (c12, c12 * q[0])
+            }
+            Convention::Physical => {
+                let c12 = self.m2 * self.r1 * self.r2 * q[1].sin();
+                (c12, c12 * dq[0])
+            }
+        };
+        Matrix2::new(-c12 * dq[1], -c12 * (dq[0] + dq[1]), c21, 0.0)
+    }
+
+    /// The gravity vector G(q), N·m. With [`Convention::BookCode`] it is the book's
+    /// [(m1+m2) r1 cos q2 + m2 r2 cos(q1+q2); m2 r2 cos(q1+q2)] (no g).
+    pub fn gravity(&self, q: Vector2<f64>) -> Vector2<f64> {
+        let c12 = (q[0] + q[1]).cos();
+        match self.convention {
+            Convention::BookCode => Vector2::new(
+                (self.m1 + self.m2) * self.r1 * q[1].cos() + self.m2 * self.r2 * c12,
+                self.m2 * self.r2 * c12,
+            ),
+            Convention::Physical => Vector2::new(
+                (self.m1 + self.m2) * self.r1 * self.g * q[0].cos() + self.m2 * self.r2 * self.g * c12,
+                self.m2 * self.r2 * self.g * c12,
+            ),
+        }
+    }
+
+    /// Joint accelerations q'' = H⁻¹ (tau − C q' − G − F), rad/s², with `friction` the friction
+    /// torques F (N·m) and `tau` the joint torques (N·m). H is symmetric positive definite for
+    /// valid parameters; it is factored by Cholesky and an error is returned if that fails.
+    pub fn acceleration(
+        &self,
+        q: Vector2<f64>,
+        dq: Vector2<f64>,
+        tau: Vector2<f64>,
+        friction: Vector2<f64>,
+    ) -> Result<Vector2<f64>, SingularMassMatrix> {
+        let h = self.mass_matrix(q[1]);
+        let rhs = tau - self.coriolis(q, dq) * dq - self.gravity(q) - friction;
+        match h.cholesky() {
+            Some(ch) => Ok(ch.solve(&rhs)),
+            None => Err(SingularMassMatrix { q2: q[1], det: h.determinant() }),
+        }
+    }
+
+    /// Check the parameters: finite, lengths and masses > 0 (then det H = m2 r1² r2² (m1 +
+    /// m2 sin² q2) ≥ m1 m2 r1² r2² > 0 at every configuration), g finite and ≥ 0.
+    pub fn check(&self) -> ModelResult {
+        for (name, v, what) in [
+            ("r1", self.r1, "the length of link 1 must be finite and > 0 m"),
+            ("r2", self.r2, "the length of link 2 must be finite and > 0 m"),
+            ("m1", self.m1, "the mass of link 1 must be finite and > 0 kg"),
+            ("m2", self.m2, "the mass of link 2 must be finite and > 0 kg"),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(ModelError::InvalidParameter {
+                    name: name.into(),
+                    value: v.to_string(),
+                    reason: what.into(),
+                });
+            }
+        }
+        if !(self.g >= 0.0 && self.g.is_finite()) {
+            return Err(ModelError::InvalidParameter {
+                name: "g".into(),
+                value: self.g.to_string(),
+                reason: "gravity must be finite and >= 0 m/s2".into(),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Handles to the manipulator's variables.
+#[derive(Copy, Clone, Debug)]
+pub struct Vars {
+    r1: Real,
+    r2: Real,
+    m1: Real,
+    m2: Real,
+    g: Real,
+    physical: Integer,
+    kv1: Real,
+    kc1: Real,
+    kv2: Real,
+    kc2: Real,
+    q10: Real,
+    dq10: Real,
+    q20: Real,
+    dq20: Real,
+    substeps: Integer,
+    tau1: Real,
+    tau2: Real,
+    q1: Real,
+    dq1: Real,
+    q2: Real,
+    dq2: Real,
+    f1: Real,
+    f2: Real,
+}
+
+/// The `TwoLinkManipulator` FMU model (SPEC 4.1; section 9.4).
+#[derive(Debug)]
+pub struct TwoLinkManipulator {
+    v: Vars,
+    params: ManipulatorParams,
+    friction: Friction,
+    substeps: u32,
+}
+
+impl TwoLinkManipulator {
+    fn read_parameters(&mut self, s: &Store) -> ModelResult {
+        let v = self.v;
+        let params = ManipulatorParams {
+            r1: s[v.r1],
+            r2: s[v.r2],
+            m1: s[v.m1],
+            m2: s[v.m2],
+            g: s[v.g],
+            convention: Convention::from_parameter("physical", s[v.physical])?,
+        };
+        params.check()?;
+        let friction = Friction { viscous: [s[v.kv1], s[v.kv2]], coulomb: [s[v.kc1], s[v.kc2]] };
+        for (name, x) in [("kv1", s[v.kv1]), ("kv2", s[v.kv2]), ("kc1", s[v.kc1]), ("kc2", s[v.kc2])] {
+            if !x.is_finite() {
+                return Err(ModelError::InvalidParameter {
+                    name: name.into(),
+                    value: x.to_string(),
+                    reason: "friction coefficients must be finite".into(),
+                });
+            }
+        }
+        let n = s[v.substeps];
+        if n < 1 {
+            return Err(ModelError::InvalidParameter {
+                name: "substeps".into(),
+                value: n.to_string(),
+                reason: "at least 1 RK4 substep per communication step".into(),
+            });
+        }
+        self.params = params;
+        self.friction = friction;
+        self.substeps = n as u32;
+        Ok(())
+    }
+}
+
+const SUMMARY: &str = "A two-link planar manipulator with viscous and Coulomb friction in both \
+joints (Liu, <i>Advanced Sliding Mode Control for Mechanical Systems</i>, Ch. 9, plant of \
+example 9.4, the book's <code>MIMO_Tong_plant</code>). The inputs are the joint torques; the \
+outputs are the measured joint angles and rates and the true friction torques at the current \
+state (for comparison with a friction estimate). By default the Coriolis and gravity terms are \
+the book code's (see the notes); <code>physical</code> = 1 selects the textbook terms.";
+
+impl Model for TwoLinkManipulator {
+    type Vars = Vars;
+
+    fn meta() -> ModelMeta {
+        ModelMeta {
+            model_identifier: "TwoLinkManipulator",
+            description: "Two-link manipulator with joint friction 15 dq + 6 sgn(dq) (Liu Ch. 9, SPEC 4.1): plant of 9.4",
+            author: "fsmc-fmu project",
+            version: "1.0.0",
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 10.0,
+                step_size: 2.5e-4,
+                tolerance: None,
+            },
+            log_categories: &[],
+            documentation: Documentation {
+                book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
+                               section 9.4 (SPEC 4.1)",
+                summary: SUMMARY,
+                equations: &[
+                    "H(q) q'' + C(q, q') q' + G(q) + F(q') = tau",
+                    "H11 = (m1+m2) r1² + m2 r2² + 2 m2 r1 r2 cos q2",
+                    "H12 = H21 = m2 r2² + m2 r1 r2 cos q2,   H22 = m2 r2²",
+                    "C12 = m2 r1 sin q2",
+                    "physical = 0 (book code): C = [-C12 dq2, -C12 (dq1+dq2); C12 q1, 0]",
+                    "physical = 0 (book code): G = [(m1+m2) r1 cos q2 + m2 r2 cos(q1+q2); m2 r2 cos(q1+q2)]",
+                    "physical = 1: C12 = m2 r1 r2 sin q2,  C = [-C12 dq2, -C12 (dq1+dq2); C12 dq1, 0]",
+                    "physical = 1: G = [(m1+m2) r1 g cos q1 + m2 r2 g cos(q1+q2); m2 r2 g cos(q1+q2)]",
+                    "F_i = kv_i dq_i + kc_i sgn(dq_i)   (sgn = MATLAB sign, 0 at 0)",
+                    "det H = m2 r1² r2² (m1 + m2 sin² q2) > 0",
+                    "outputs: q1, dq1, q2, dq2 (states), F1, F2 = F(dq) at the current state",
+                ],
+                coupling: "Communication step 0.25 ms with the FuzzyFrictionCompensation \
+                           controller: its adaptive loop is stiff (1/Gamma = 1e4). Measured: \
+                           Gauss-Seidel (plant first) is stable up to 0.8 ms, Jacobi (libcosim, \
+                           one step of delay per connection) only up to 0.42 ms; both are \
+                           unstable at 1 ms (SPEC 6). The outputs depend on no input, so a \
+                           Gauss-Seidel master reads the plant first.",
+                integration: "Classical RK4 with `substeps` equal substeps per communication \
+                              step (default 10, i.e. 25 µs at 0.25 ms), tau held over the step. \
+                              The mass matrix is factored by Cholesky at every stage; the step \
+                              fails with an error if it is not positive definite. The Coulomb \
+                              term sgn(dq) makes the right-hand side discontinuous at dq = 0: \
+                              a substep in which a joint rate changes sign is only first-order \
+                              accurate, and there is no stiction model (friction is 0 only at \
+                              exactly dq = 0), so a joint at rest under a small torque creeps \
+                              by chattering about dq = 0 at the substep scale.",
+                notes: &[
+                    "The book's code writes C21 = C12*q1 (the joint POSITION, where the \
+                     Christoffel symbols give C12*dq1) and G with cos q2 and without g. Both \
+                     the plant and the controller of 9.4 use these terms, so the closed loop is \
+                     self-consistent; physical = 0 (default) keeps them to reproduce the \
+                     book. Set physical = 1 in BOTH the plant and the controller for the \
+                     textbook model (SPEC 4.1). The physical C also restores the factor r2 \
+                     that the code drops from C12 (C12 = m2 r1 r2 sin q2), so that H' - 2C is \
+                     skew-symmetric: without friction and gravity the kinetic energy is then \
+                     conserved (a unit test checks it).",
+                    "The state starts at q10, dq10, q20, dq20 (book: all 0) when initialization \
+                     ends.",
+                    "Inputs tau1, tau2 are the controller's outputs; F1, F2 are the true \
+                     friction torques, to compare with the controller's estimates F1_hat, F2_hat.",
+                ],
+            },
+            resources: &[],
+        }
+    }
+
+    fn declare(d: &mut Declarer) -> Vars {
+        let p = ManipulatorParams::default();
+        let fr = Friction::default();
+        let r1 = d.real("r1").describe("length of link 1, r1").unit("m").min(0.0).parameter(p.r1);
+        let r2 = d.real("r2").describe("length of link 2, r2").unit("m").min(0.0).parameter(p.r2);
+        let m1 = d.real("m1").describe("mass of link 1, m1").unit("kg").min(0.0).parameter(p.m1);
+        let m2 = d.real("m2").describe("mass of link 2, m2").unit("kg").min(0.0).parameter(p.m2);
+        let g = d
+            .real("g")
+            .describe("gravitational acceleration (used only when physical = 1)")
+            .unit("m/s2")
+            .min(0.0)
+            .parameter(p.g);
+        let physical = d
+            .integer("physical")
+            .describe("0: book code (C21 = C12*q1, G with cos q2 and no g); 1: physical C and G")
+            .min(0)
+            .max(1)
+            .parameter(0);
+        let kv1 = d
+            .real("kv1")
+            .describe("viscous friction coefficient of joint 1 (book: 15)")
+            .unit("N.m.s/rad")
+            .parameter(fr.viscous[0]);
+        let kc1 = d
+            .real("kc1")
+            .describe("Coulomb friction level of joint 1 (book: 6)")
+            .unit("N.m")
+            .parameter(fr.coulomb[0]);
+        let kv2 = d
+            .real("kv2")
+            .describe("viscous friction coefficient of joint 2 (book: 15)")
+            .unit("N.m.s/rad")
+            .parameter(fr.viscous[1]);
+        let kc2 = d
+            .real("kc2")
+            .describe("Coulomb friction level of joint 2 (book: 6)")
+            .unit("N.m")
+            .parameter(fr.coulomb[1]);
+        let q10 = d.real("q10").describe("initial angle of joint 1").unit("rad").parameter(0.0);
+        let dq10 = d.real("dq10").describe("initial rate of joint 1").unit("rad/s").parameter(0.0);
+        let q20 = d.real("q20").describe("initial angle of joint 2").unit("rad").parameter(0.0);
+        let dq20 = d.real("dq20").describe("initial rate of joint 2").unit("rad/s").parameter(0.0);
+        let substeps = d
+            .integer("substeps")
+            .describe("RK4 substeps per communication step")
+            .min(1)
+            .max(100000)
+            .parameter(10);
+        let tau1 = d.real("tau1").describe("torque on joint 1").unit("N.m").input(0.0);
+        let tau2 = d.real("tau2").describe("torque on joint 2").unit("N.m").input(0.0);
+        let q1 = d
+            .real("q1")
+            .describe("angle of joint 1 (measured)")
+            .unit("rad")
+            .initial_depends_on(&[q10.into()])
+            .output();
+        let dq1 = d
+            .real("dq1")
+            .describe("rate of joint 1 (measured)")
+            .unit("rad/s")
+            .initial_depends_on(&[dq10.into()])
+            .output();
+        let q2 = d
+            .real("q2")
+            .describe("angle of joint 2 (measured)")
+            .unit("rad")
+            .initial_depends_on(&[q20.into()])
+            .output();
+        let dq2 = d
+            .real("dq2")
+            .describe("rate of joint 2 (measured)")
+            .unit("rad/s")
+            .initial_depends_on(&[dq20.into()])
+            .output();
+        let f1 = d
+            .real("F1")
+            .describe("true friction torque of joint 1 at the current state, kv1 dq1 + kc1 sgn(dq1)")
+            .unit("N.m")
+            .initial_depends_on(&[dq10.into(), kv1.into(), kc1.into()])
+            .output();
+        let f2 = d
+            .real("F2")
+            .describe("true friction torque of joint 2 at the current state, kv2 dq2 + kc2 sgn(dq2)")
+            .unit("N.m")
+            .initial_depends_on(&[dq20.into(), kv2.into(), kc2.into()])
+            .output();
+        Vars {
+            r1,
+            r2,
+            m1,
+            m2,
+            g,
+            physical,
+            kv1,
+            kc1,
+            kv2,
+            kc2,
+            q10,
+            dq10,
+            q20,
+            dq20,
+            substeps,
+            tau1,
+            tau2,
+            q1,
+            dq1,
+            q2,
+            dq2,
+            f1,
+            f2,
+        }
+    }
+
+    fn new(vars: Vars, _ctx: &mut dyn Context) -> ModelResult<Self> {
+        Ok(TwoLinkManipulator {
+            v: vars,
+            params: ManipulatorParams::default(),
+            friction: Friction::default(),
+            substeps: 10,
+        })
+    }
+
+    fn initialize(&mut self, t: f64, s: &mut Store, ctx: &mut dyn Context) -> ModelResult {
+        self.read_parameters(s)?;
+        let v = self.v;
+        s[v.q1] = s[v.q10];
+        s[v.dq1] = s[v.dq10];
+        s[v.q2] = s[v.q20];
+        s[v.dq2] = s[v.dq20];
+        self.outputs(t, s, ctx)
+    }
+
+    fn outputs(&mut self, _t: f64, s: &mut Store, _ctx: &mut dyn Context) -> ModelResult {
+        let v = self.v;
+        let f = self.friction.torque(Vector2::new(s[v.dq1], s[v.dq2]));
+        s[v.f1] = f[0];
+        s[v.f2] = f[1];
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, s: &mut Store, _ctx: &mut dyn Context) -> ModelResult {
+        let v = self.v;
+        let (p, fr) = (self.params, self.friction);
+        let tau = Vector2::new(s[v.tau1], s[v.tau2]);
+        let mut singular: Option<SingularMassMatrix> = None;
+        let x = rk4(
+            |_tau, x: &[f64; 4]| {
+                let q = Vector2::new(x[0], x[2]);
+                let dq = Vector2::new(x[1], x[3]);
+                match p.acceleration(q, dq, tau, fr.torque(dq)) {
+                    Ok(a) => [x[1], a[0], x[3], a[1]],
+                    Err(e) => {
+                        singular.get_or_insert(e);
+                        [f64::NAN; 4]
+                    }
+                }
+            },
+            t,
+            [s[v.q1], s[v.dq1], s[v.q2], s[v.dq2]],
+            h,
+            self.substeps,
+        );
+        if let Some(e) = singular {
+            return Err(ModelError::Other(format!(
+                "{e} during the step from t = {t} s: check r1, r2, m1, m2 and the input torques"
+            )));
+        }
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err(ModelError::NonFinite {
+                what: "the manipulator state".into(),
+                time: t + h,
+                hint: format!(
+                    "check the input torques tau1 = {} N.m, tau2 = {} N.m and the step size",
+                    tau[0], tau[1]
+                ),
+            });
+        }
+        s[v.q1] = x[0];
+        s[v.dq1] = x[1];
+        s[v.q2] = x[2];
+        s[v.dq2] = x[3];
+        Ok(())
+    }
+
+    fn restored(&mut self, s: &Store, _ctx: &mut dyn Context) -> ModelResult {
+        // A store restored before initialization may hold unchecked parameters: keep the
+        // defaults then (initialize checks them again).
+        if self.read_parameters(s).is_err() {
+            self.params = ManipulatorParams::default();
+            self.friction = Friction::default();
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2_export::testing::Runner;
+
+    #[test]
+    fn sgn_is_matlab_sign() {
+        assert_eq!(sgn(0.0), 0.0);
+        assert_eq!(sgn(-0.0), 0.0);
+        assert_eq!(sgn(2.5), 1.0);
+        assert_eq!(sgn(-1e-300), -1.0);
+    }
+
+    /// det H from the closed form m2 r1² r2² (m1 + m2 sin² q2).
+    #[test]
+    fn mass_matrix_determinant_matches_closed_form() {
+        let p = ManipulatorParams::default();
+        for q2 in [-2.0, -0.3, 0.0, 0.7, 1.9, 3.1] {
+            let det = p.mass_matrix(q2).determinant();
+            let expected = 1.5 * 1.0 * 0.64 * (1.0 + 1.5 * f64::sin(q2).powi(2));
+            assert!((det - expected).abs() < 1e-12, "q2 = {q2}: {det} vs {expected}");
+        }
+    }
+
+    /// At the origin at rest (book code): H = [[5.86, 2.16], [2.16, 0.96]], C = 0,
+    /// G = [2.5 + 1.2, 1.2] = [3.7, 1.2], F = 0; so q'' = H⁻¹ (tau − G), solved by hand.
+    #[test]
+    fn acceleration_at_rest_solves_h_qdd_equals_tau_minus_g() {
+        let p = ManipulatorParams::default();
+        let h = p.mass_matrix(0.0);
+        assert!((h[(0, 0)] - 5.86).abs() < 1e-12 && (h[(0, 1)] - 2.16).abs() < 1e-12);
+        assert!((h[(1, 1)] - 0.96).abs() < 1e-12);
+        let z = Vector2::zeros();
+        let a = p.acceleration(z, z, Vector2::new(4.7, 2.2), Vector2::zeros()).unwrap();
+        // rhs = [1, 1]; det = 5.86*0.96 - 2.16² = 0.96; H⁻¹ rhs = [0.96-2.16, 5.86-2.16]/0.96
+        assert!((a[0] - (-1.2 / 0.96)).abs() < 1e-12, "{a}");
+        assert!((a[1] - (3.7 / 0.96)).abs() < 1e-12, "{a}");
+    }
+
+    /// The book's C21 uses the position q1, the physical one the rate dq1; the book's G has
+    /// no g and cos q2 in G1.
+    #[test]
+    fn conventions_differ_exactly_where_the_book_code_does() {
+        let book = ManipulatorParams::default();
+        let phys = ManipulatorParams { convention: Convention::Physical, ..book };
+        let q = Vector2::new(0.4, 0.9);
+        let dq = Vector2::new(-1.3, 0.2);
+        let c12 = 1.5 * 1.0 * 0.9f64.sin();
+        assert!((book.coriolis(q, dq)[(1, 0)] - c12 * 0.4).abs() < 1e-15);
+        assert!((book.coriolis(q, dq)[(0, 1)] - -c12 * (-1.3 + 0.2)).abs() < 1e-15);
+        let c12_phys = c12 * 0.8;
+        assert!((phys.coriolis(q, dq)[(1, 0)] - c12_phys * -1.3).abs() < 1e-15);
+        let g_book = book.gravity(q);
+        assert!((g_book[0] - (2.5 * 0.9f64.cos() + 1.2 * 1.3f64.cos())).abs() < 1e-15);
+        let g_phys = phys.gravity(q);
+        assert!((g_phys[0] - 9.8 * (2.5 * 0.4f64.cos() + 1.2 * 1.3f64.cos())).abs() < 1e-12);
+        assert!((g_phys[1] - 9.8 * 1.2 * 1.3f64.cos()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn friction_is_viscous_plus_coulomb_with_zero_at_rest() {
+        let f = Friction::default().torque(Vector2::new(0.5, 0.0));
+        assert_eq!(f, Vector2::new(15.0 * 0.5 + 6.0, 0.0));
+        let f = Friction::default().torque(Vector2::new(-0.1, 2.0));
+        assert!((f[0] - (-1.5 - 6.0)).abs() < 1e-15 && (f[1] - 36.0).abs() < 1e-15);
+    }
+
+    /// Energy check of the physical model without friction and gravity (g = 0): with the
+    /// physical C (H' − 2C skew-symmetric), the kinetic energy ½ q'ᵀ H q' is conserved.
+    #[test]
+    fn physical_model_without_friction_and_gravity_conserves_kinetic_energy() {
+        let mut r = Runner::<TwoLinkManipulator>::new(None).unwrap();
+        r.set_integer("physical", 1);
+        r.set_real("g", 0.0);
+        for k in ["kv1", "kv2", "kc1", "kc2"] {
+            r.set_real(k, 0.0);
+        }
+        r.set_real("dq10", 1.0);
+        r.set_real("dq20", -0.5);
+        r.set_real("q20", 0.3);
+        r.initialize(0.0).unwrap();
+        let p = ManipulatorParams::default();
+        let energy = |r: &Runner<TwoLinkManipulator>| {
+            let dq = Vector2::new(r.real("dq1"), r.real("dq2"));
+            0.5 * (dq.transpose() * p.mass_matrix(r.real("q2")) * dq)[0]
+        };
+        let e0 = energy(&r);
+        for _ in 0..2000 {
+            r.step(1e-3).unwrap();
+        }
+        let e1 = energy(&r);
+        assert!(((e1 - e0) / e0).abs() < 1e-8, "{e0} -> {e1}");
+    }
+
+    #[test]
+    fn rejects_a_massless_link_and_an_unknown_convention() {
+        let mut r = Runner::<TwoLinkManipulator>::new(None).unwrap();
+        r.set_real("m2", 0.0);
+        assert!(matches!(r.initialize(0.0), Err(ModelError::InvalidParameter { name, .. }) if name == "m2"));
+        let mut r = Runner::<TwoLinkManipulator>::new(None).unwrap();
+        r.set_integer("physical", 3);
+        assert!(r.initialize(0.0).is_err());
+    }
+
+    #[test]
+    fn outputs_report_true_friction_of_the_initial_state() {
+        let mut r = Runner::<TwoLinkManipulator>::new(None).unwrap();
+        r.set_real("dq10", 0.2);
+        r.initialize(0.0).unwrap();
+        assert!((r.real("F1") - (3.0 + 6.0)).abs() < 1e-15);
+        assert_eq!(r.real("F2"), 0.0);
+    }
+}
