@@ -1,0 +1,586 @@
+//! Adaptive fuzzy friction compensation for the two-link manipulator (section 9.4, SPEC 4.2 and
+//! 4.3, the book's `MIMO_Tong_s`).
+//!
+//! ```text
+//! q_d = A sin(w t) (both joints),  e = q - q_d,  e' = q' - q_d',  s = e' + Lambda e
+//! q_r' = q_d' - Lambda e,  q_r'' = q_d'' - Lambda e'
+//! tau  = H(q) q_r'' + C(q, q') q_r' + G(q) + F_hat - K_D s - W sgn(s)
+//! F_hat_i = theta_i^T xi(q_i'),  xi_l(v) = mu_l(v) / (sum_l mu_l(v) + 0.001)
+//! theta_i' = -(1/Gamma_i) s_i xi(q_i'),   theta_i(0) = 0.1 [1 1 1 1 1]
+//! ```
+//!
+//! `mu_l` are the five Gaussians of 9.3 (`fuzzy_logic::approximator::book_gaussian_sets_9_3`).
+//! H, C and G are the plant's own ([`fmu_plant::two_link_manipulator::ManipulatorParams`]),
+//! with the same `physical` switch, so that the controller's model matches the plant's.
+
+use crate::sign::sgn;
+use fmi2_export::{
+    Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
+    ModelResult, Real, RealArray, Store,
+};
+use fmu_plant::ode::rk4;
+use fmu_plant::two_link_manipulator::{Convention, ManipulatorParams};
+use fuzzy_logic::approximator::{BasisFunctions, adaptive_rate, book_gaussian_sets_9_3};
+use nalgebra::Vector2;
+
+/// Number of fuzzy sets (and adaptive parameters) per joint.
+pub const RULES: usize = 5;
+
+/// What the controller does with the friction estimate (Integer parameter `mode`).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// 1: labelled baseline, not in the book: the same law with F_hat ≡ 0 and no adaptation
+    /// (SPEC 4.3, last line).
+    Uncompensated,
+    /// 2: the book's adaptive fuzzy friction compensation (default).
+    Fuzzy,
+}
+
+/// The gains of the law (SPEC 4.3), one entry per joint.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Gains {
+    /// Sliding-surface slope Lambda, 1/s (book: 10).
+    pub lambda: [f64; 2],
+    /// Damping gain K_D, N·m·s/rad (book: 20).
+    pub kd: [f64; 2],
+    /// Switching gain W, N·m (book code: 1.5; the text says 2).
+    pub w: [f64; 2],
+    /// Adaptation constant Gamma (book: 1e-4); the rate is 1/Gamma.
+    pub gamma: [f64; 2],
+}
+
+impl Default for Gains {
+    fn default() -> Self {
+        Gains { lambda: [10.0, 10.0], kd: [20.0, 20.0], w: [1.5, 1.5], gamma: [1e-4, 1e-4] }
+    }
+}
+
+/// The reference q_d(t) = A sin(w t) of both joints and its derivatives (SPEC 4.2).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct SineReference {
+    /// Amplitude A, rad (book: 0.3).
+    pub amplitude: f64,
+    /// Angular frequency w, rad/s (book: 1).
+    pub omega: f64,
+}
+
+impl SineReference {
+    /// (q_d, q_d', q_d'') at time `t`: rad, rad/s, rad/s².
+    pub fn at(&self, t: f64) -> (f64, f64, f64) {
+        let (s, c) = (self.omega * t).sin_cos();
+        let a = self.amplitude;
+        let w = self.omega;
+        (a * s, a * w * c, -a * w * w * s)
+    }
+}
+
+/// Sliding variable s = e' + Lambda e with e = q - q_d (SPEC 4.3), for one joint.
+fn sliding(lambda: f64, q: f64, dq: f64, qd: f64, dqd: f64) -> f64 {
+    (dq - dqd) + lambda * (q - qd)
+}
+
+/// Handles to the controller's variables.
+#[derive(Copy, Clone, Debug)]
+pub struct Vars {
+    amplitude: Real,
+    omega: Real,
+    lambda1: Real,
+    lambda2: Real,
+    kd1: Real,
+    kd2: Real,
+    w1: Real,
+    w2: Real,
+    gamma1: Real,
+    gamma2: Real,
+    theta0: Real,
+    mode: Integer,
+    physical: Integer,
+    r1: Real,
+    r2: Real,
+    m1: Real,
+    m2: Real,
+    g: Real,
+    q1: Real,
+    dq1: Real,
+    q2: Real,
+    dq2: Real,
+    tau1: Real,
+    tau2: Real,
+    f1_hat: Real,
+    f2_hat: Real,
+    q_ref: Real,
+    e1: Real,
+    e2: Real,
+    s1: Real,
+    s2: Real,
+    theta1: RealArray,
+    theta2: RealArray,
+}
+
+/// The `FuzzyFrictionCompensation` FMU model (section 9.4, SPEC 4.2–4.3).
+#[derive(Debug)]
+pub struct FuzzyFrictionCompensation {
+    v: Vars,
+    model: ManipulatorParams,
+    gains: Gains,
+    reference: SineReference,
+    mode: Mode,
+    basis: BasisFunctions,
+}
+
+impl FuzzyFrictionCompensation {
+    fn read_parameters(&mut self, s: &Store) -> ModelResult {
+        let v = self.v;
+        let model = ManipulatorParams {
+            r1: s[v.r1],
+            r2: s[v.r2],
+            m1: s[v.m1],
+            m2: s[v.m2],
+            g: s[v.g],
+            convention: Convention::from_parameter("physical", s[v.physical])?,
+        };
+        model.check()?;
+        let gains = Gains {
+            lambda: [s[v.lambda1], s[v.lambda2]],
+            kd: [s[v.kd1], s[v.kd2]],
+            w: [s[v.w1], s[v.w2]],
+            gamma: [s[v.gamma1], s[v.gamma2]],
+        };
+        let bad = |name: &str, x: f64, reason: &str| ModelError::InvalidParameter {
+            name: name.into(),
+            value: x.to_string(),
+            reason: reason.into(),
+        };
+        for (name, x) in [
+            ("lambda1", gains.lambda[0]),
+            ("lambda2", gains.lambda[1]),
+            ("kd1", gains.kd[0]),
+            ("kd2", gains.kd[1]),
+            ("w1", gains.w[0]),
+            ("w2", gains.w[1]),
+        ] {
+            if !(x >= 0.0 && x.is_finite()) {
+                return Err(bad(name, x, "gains must be finite and >= 0"));
+            }
+        }
+        for (name, x) in [("gamma1", gains.gamma[0]), ("gamma2", gains.gamma[1])] {
+            if !(x > 0.0 && x.is_finite()) {
+                return Err(bad(name, x, "Gamma must be finite and > 0 (the adaptation rate is 1/Gamma)"));
+            }
+        }
+        let reference = SineReference { amplitude: s[v.amplitude], omega: s[v.omega] };
+        if !(reference.amplitude.is_finite() && reference.omega.is_finite()) {
+            return Err(bad("amplitude", reference.amplitude, "the reference must be finite"));
+        }
+        if !s[v.theta0].is_finite() {
+            return Err(bad("theta0", s[v.theta0], "the initial parameters must be finite"));
+        }
+        let mode = match s[v.mode] {
+            1 => Mode::Uncompensated,
+            2 => Mode::Fuzzy,
+            other => {
+                return Err(ModelError::InvalidParameter {
+                    name: "mode".into(),
+                    value: other.to_string(),
+                    reason: "1 (labelled baseline: no friction compensation, F_hat = 0) or \
+                             2 (the book's adaptive fuzzy compensation)"
+                        .into(),
+                });
+            }
+        };
+        self.model = model;
+        self.gains = gains;
+        self.reference = reference;
+        self.mode = mode;
+        Ok(())
+    }
+
+    /// The fuzzy basis xi(v) of one joint rate `v` (rad/s).
+    fn xi(&self, v: f64) -> [f64; RULES] {
+        let mut xi = [0.0; RULES];
+        self.basis.eval(&[v], &mut xi);
+        xi
+    }
+
+    /// F_hat_i = theta_i^T xi(q_i'), N·m (0 in the uncompensated baseline).
+    fn estimate(&self, theta: &[f64], dq: f64) -> f64 {
+        match self.mode {
+            Mode::Uncompensated => 0.0,
+            Mode::Fuzzy => theta.iter().zip(self.xi(dq)).map(|(a, b)| a * b).sum(),
+        }
+    }
+}
+
+const SUMMARY: &str = "Adaptive fuzzy friction compensation for a two-link manipulator (Liu, \
+<i>Advanced Sliding Mode Control for Mechanical Systems</i>, Ch. 9, example 9.4, the book's \
+<code>MIMO_Tong_s</code>). A computed-torque sliding-mode law tracks q_d = 0.3 sin t on both \
+joints; the friction of each joint is estimated by a fuzzy system in that joint's rate whose \
+five consequents adapt on line. Connect the inputs to the TwoLinkManipulator's outputs and the \
+torques back to its inputs; compare F1_hat, F2_hat with the plant's F1, F2. \
+<code>mode</code> = 1 is a labelled baseline that is not in the book: the same law without \
+friction compensation.";
+
+impl Model for FuzzyFrictionCompensation {
+    type Vars = Vars;
+
+    fn meta() -> ModelMeta {
+        ModelMeta {
+            model_identifier: "FuzzyFrictionCompensation",
+            description: "Adaptive fuzzy friction compensation of a two-link manipulator (Liu Ch. 9, section 9.4, SPEC 4.3)",
+            author: "fsmc-fmu project",
+            version: "1.0.0",
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 10.0,
+                step_size: 2.5e-4,
+                tolerance: None,
+            },
+            log_categories: &[],
+            documentation: Documentation {
+                book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
+                               section 9.4 (SPEC 4.2, 4.3, 6)",
+                summary: SUMMARY,
+                equations: &[
+                    "q_d = amplitude sin(omega t),  q_d' = amplitude omega cos(omega t),  q_d'' = -amplitude omega² sin(omega t)",
+                    "e = q - q_d,  e' = q' - q_d',  s = e' + Lambda e,  Lambda = diag(lambda1, lambda2)",
+                    "q_r' = q_d' - Lambda e,  q_r'' = q_d'' - Lambda e'",
+                    "tau = H(q) q_r'' + C(q, q') q_r' + G(q) + F_hat - K_D s - W sgn(s)",
+                    "K_D = diag(kd1, kd2),  W = diag(w1, w2),  sgn = MATLAB sign (0 at 0)",
+                    "mu_l(v) = exp(-((v + pi/6 - (l-1) pi/12) / (pi/24))²),  l = 1..5",
+                    "xi_l(v) = mu_l(v) / (sum_l mu_l(v) + 0.001)",
+                    "F_hat_i = theta_i^T xi(q_i')   (mode 1: F_hat_i = 0)",
+                    "theta_i' = -(1/gamma_i) s_i xi(q_i'),  theta_i(0) = theta0 [1 1 1 1 1]   (mode 1: frozen)",
+                    "H, C, G: those of TwoLinkManipulator with the same r1, r2, m1, m2, g, physical",
+                ],
+                coupling: "Communication step 0.25 ms (the DefaultExperiment and the 9.4 \
+                           systems). The adaptive loop is stiff (1/Gamma = 1e4) and the \
+                           outputs are direct feedthrough of q1, dq1, q2, dq2 at the same \
+                           communication point. Measured with the TwoLinkManipulator \
+                           (fmu-controller/tests/section_9_4.rs): Gauss-Seidel with the plant \
+                           read first is stable up to 0.8 ms and unstable at 0.9 ms and 1 ms \
+                           (tau reaches about 5000 N.m and the error 0.8 rad), as SPEC 6 says; \
+                           Jacobi coupling (libcosim: one step of delay per connection) is \
+                           stable only up to 0.42 ms and unstable from 0.45 ms, so the 0.5 ms \
+                           that SPEC 6 names reproduces the book under Gauss-Seidel only. At \
+                           0.25 ms both couplings reproduce it. To run at 1 ms, put controller \
+                           and plant in one FMU.",
+                integration: "The 10 adaptive parameters theta1[1..5], theta2[1..5] are \
+                              integrated inside do_step over [t, t+h] by one classical RK4 step \
+                              with the inputs (q, q') held and the reference evaluated at the \
+                              stage times. With the inputs held the right-hand side does not \
+                              depend on theta, so RK4 is Simpson's rule on s(t) xi.",
+                notes: &[
+                    "Text/code disagreement (SPEC 4.3): the text gives W = diag(2, 2); the \
+                     book's code, followed here, uses 1.5. The comment %(4.134) in the code is \
+                     a leftover.",
+                    "The book code's C (C21 = C12*q1, the POSITION) and G (cos q2, no g) are \
+                     used by default (physical = 0), as in the book's plant; set physical = 1 \
+                     here AND in the plant for the textbook model. Both must agree.",
+                    "The book's controller also takes q_d1, q_d2 and the true F1, F2 as inputs; \
+                     the reference is generated inside from t here, and the true friction is \
+                     not used by the law (compare it with F1_hat, F2_hat outside).",
+                    "mode = 1 is a labelled baseline, not in the book (SPEC 4.3): F_hat = 0 and \
+                     theta frozen. With the plant's 15 dq + 6 sgn(dq) friction uncompensated \
+                     the max tracking error after 2 s is 0.043 rad on both joints, against \
+                     0.0035 rad (joint 1) and 0.0011 rad (joint 2) with the fuzzy estimate \
+                     (Gauss-Seidel, 0.25 ms); the RMS of F_hat - F over 8-10 s is then 0.81 and \
+                     0.39 N.m.",
+                    "Outputs e1, e2 are q - q_d (the book's sign), s1, s2 the sliding \
+                     variables, q_ref the common reference q_d.",
+                ],
+            },
+            resources: &[],
+        }
+    }
+
+    fn declare(d: &mut Declarer) -> Vars {
+        let gains = Gains::default();
+        let p = ManipulatorParams::default();
+        let amplitude =
+            d.real("amplitude").describe("reference amplitude A of q_d = A sin(w t) (book: 0.3)").unit("rad").parameter(0.3);
+        let omega =
+            d.real("omega").describe("reference angular frequency w (book: 1)").unit("rad/s").parameter(1.0);
+        let lambda1 = d.real("lambda1").describe("sliding slope Lambda of joint 1 (book: 10)").unit("1/s").min(0.0).parameter(gains.lambda[0]);
+        let lambda2 = d.real("lambda2").describe("sliding slope Lambda of joint 2 (book: 10)").unit("1/s").min(0.0).parameter(gains.lambda[1]);
+        let kd1 = d.real("kd1").describe("damping gain K_D of joint 1 (book: 20)").unit("N.m.s/rad").min(0.0).parameter(gains.kd[0]);
+        let kd2 = d.real("kd2").describe("damping gain K_D of joint 2 (book: 20)").unit("N.m.s/rad").min(0.0).parameter(gains.kd[1]);
+        let w1 = d.real("w1").describe("switching gain W of joint 1 (book code: 1.5; text: 2)").unit("N.m").min(0.0).parameter(gains.w[0]);
+        let w2 = d.real("w2").describe("switching gain W of joint 2 (book code: 1.5; text: 2)").unit("N.m").min(0.0).parameter(gains.w[1]);
+        let gamma1 = d.real("gamma1").describe("adaptation constant Gamma of joint 1, rate 1/Gamma (book: 1e-4)").min(0.0).parameter(gains.gamma[0]);
+        let gamma2 = d.real("gamma2").describe("adaptation constant Gamma of joint 2, rate 1/Gamma (book: 1e-4)").min(0.0).parameter(gains.gamma[1]);
+        let theta0 = d.real("theta0").describe("initial value of every adaptive parameter (book: 0.1)").unit("N.m").parameter(0.1);
+        let mode = d
+            .integer("mode")
+            .describe("2: adaptive fuzzy friction compensation (book); 1: labelled baseline without compensation (F_hat = 0)")
+            .min(1)
+            .max(2)
+            .parameter(2);
+        let physical = d
+            .integer("physical")
+            .describe("model terms: 0 book code (C21 = C12*q1, G with cos q2, no g); 1 physical; must match the plant")
+            .min(0)
+            .max(1)
+            .parameter(0);
+        let r1 = d.real("r1").describe("length of link 1 in the controller's model").unit("m").min(0.0).parameter(p.r1);
+        let r2 = d.real("r2").describe("length of link 2 in the controller's model").unit("m").min(0.0).parameter(p.r2);
+        let m1 = d.real("m1").describe("mass of link 1 in the controller's model").unit("kg").min(0.0).parameter(p.m1);
+        let m2 = d.real("m2").describe("mass of link 2 in the controller's model").unit("kg").min(0.0).parameter(p.m2);
+        let g = d.real("g").describe("gravity in the controller's model (physical = 1 only)").unit("m/s2").min(0.0).parameter(p.g);
+        let q1 = d.real("q1").describe("measured angle of joint 1").unit("rad").input(0.0);
+        let dq1 = d.real("dq1").describe("measured rate of joint 1").unit("rad/s").input(0.0);
+        let q2 = d.real("q2").describe("measured angle of joint 2").unit("rad").input(0.0);
+        let dq2 = d.real("dq2").describe("measured rate of joint 2").unit("rad/s").input(0.0);
+        let all = [q1.into(), dq1.into(), q2.into(), dq2.into()];
+        let tau1 = d.real("tau1").describe("torque on joint 1").unit("N.m").depends_on(&all).output();
+        let tau2 = d.real("tau2").describe("torque on joint 2").unit("N.m").depends_on(&all).output();
+        let f1_hat = d
+            .real("F1_hat")
+            .describe("fuzzy friction estimate of joint 1, theta1^T xi(dq1)")
+            .unit("N.m")
+            .depends_on(&[dq1.into()])
+            .output();
+        let f2_hat = d
+            .real("F2_hat")
+            .describe("fuzzy friction estimate of joint 2, theta2^T xi(dq2)")
+            .unit("N.m")
+            .depends_on(&[dq2.into()])
+            .output();
+        let q_ref = d.real("q_ref").describe("reference angle q_d of both joints").unit("rad").depends_on(&[]).output();
+        let e1 = d.real("e1").describe("tracking error q1 - q_d").unit("rad").depends_on(&[q1.into()]).output();
+        let e2 = d.real("e2").describe("tracking error q2 - q_d").unit("rad").depends_on(&[q2.into()]).output();
+        let s1 = d
+            .real("s1")
+            .describe("sliding variable of joint 1, e1' + lambda1 e1")
+            .unit("rad/s")
+            .depends_on(&[q1.into(), dq1.into()])
+            .output();
+        let s2 = d
+            .real("s2")
+            .describe("sliding variable of joint 2, e2' + lambda2 e2")
+            .unit("rad/s")
+            .depends_on(&[q2.into(), dq2.into()])
+            .output();
+        let theta1 = d
+            .real_array("theta1", RULES)
+            .describe("adaptive consequents of the joint-1 friction estimate")
+            .unit("N.m")
+            .local(0.1);
+        let theta2 = d
+            .real_array("theta2", RULES)
+            .describe("adaptive consequents of the joint-2 friction estimate")
+            .unit("N.m")
+            .local(0.1);
+        Vars {
+            amplitude,
+            omega,
+            lambda1,
+            lambda2,
+            kd1,
+            kd2,
+            w1,
+            w2,
+            gamma1,
+            gamma2,
+            theta0,
+            mode,
+            physical,
+            r1,
+            r2,
+            m1,
+            m2,
+            g,
+            q1,
+            dq1,
+            q2,
+            dq2,
+            tau1,
+            tau2,
+            f1_hat,
+            f2_hat,
+            q_ref,
+            e1,
+            e2,
+            s1,
+            s2,
+            theta1,
+            theta2,
+        }
+    }
+
+    fn new(vars: Vars, _ctx: &mut dyn Context) -> ModelResult<Self> {
+        Ok(FuzzyFrictionCompensation {
+            v: vars,
+            model: ManipulatorParams::default(),
+            gains: Gains::default(),
+            reference: SineReference { amplitude: 0.3, omega: 1.0 },
+            mode: Mode::Fuzzy,
+            basis: BasisFunctions::new(vec![book_gaussian_sets_9_3()], 0.001),
+        })
+    }
+
+    fn initialize(&mut self, t: f64, s: &mut Store, ctx: &mut dyn Context) -> ModelResult {
+        self.read_parameters(s)?;
+        let theta0 = s[self.v.theta0];
+        s.reals_mut(self.v.theta1).fill(theta0);
+        s.reals_mut(self.v.theta2).fill(theta0);
+        self.outputs(t, s, ctx)
+    }
+
+    fn outputs(&mut self, t: f64, s: &mut Store, _ctx: &mut dyn Context) -> ModelResult {
+        let v = self.v;
+        let (qd, dqd, ddqd) = self.reference.at(t);
+        let q = Vector2::new(s[v.q1], s[v.q2]);
+        let dq = Vector2::new(s[v.dq1], s[v.dq2]);
+        let lambda = Vector2::from(self.gains.lambda);
+        let e = q - Vector2::repeat(qd);
+        let de = dq - Vector2::repeat(dqd);
+        let sv = de + lambda.component_mul(&e);
+        let dqr = Vector2::repeat(dqd) - lambda.component_mul(&e);
+        let ddqr = Vector2::repeat(ddqd) - lambda.component_mul(&de);
+        let f_hat = Vector2::new(
+            self.estimate(s.reals(v.theta1), dq[0]),
+            self.estimate(s.reals(v.theta2), dq[1]),
+        );
+        let m = &self.model;
+        let switching = Vector2::new(self.gains.w[0] * sgn(sv[0]), self.gains.w[1] * sgn(sv[1]));
+        let tau = m.mass_matrix(q[1]) * ddqr + m.coriolis(q, dq) * dqr + m.gravity(q) + f_hat
+            - Vector2::from(self.gains.kd).component_mul(&sv)
+            - switching;
+        if !(tau.iter().all(|x| x.is_finite()) && f_hat.iter().all(|x| x.is_finite())) {
+            return Err(ModelError::NonFinite {
+                what: "the torque tau".into(),
+                time: t,
+                hint: format!(
+                    "check the measured inputs q = [{}, {}], dq = [{}, {}] and the parameters",
+                    q[0], q[1], dq[0], dq[1]
+                ),
+            });
+        }
+        s[v.tau1] = tau[0];
+        s[v.tau2] = tau[1];
+        s[v.f1_hat] = f_hat[0];
+        s[v.f2_hat] = f_hat[1];
+        s[v.q_ref] = qd;
+        s[v.e1] = e[0];
+        s[v.e2] = e[1];
+        s[v.s1] = sv[0];
+        s[v.s2] = sv[1];
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, s: &mut Store, _ctx: &mut dyn Context) -> ModelResult {
+        if self.mode == Mode::Uncompensated {
+            return Ok(());
+        }
+        let v = self.v;
+        let (q, dq) = ([s[v.q1], s[v.q2]], [s[v.dq1], s[v.dq2]]);
+        // xi depends on the held rates only, so it is constant over the step.
+        let xi = [self.xi(dq[0]), self.xi(dq[1])];
+        let (g, r) = (self.gains, self.reference);
+        let mut x = [0.0; 2 * RULES];
+        x[..RULES].copy_from_slice(s.reals(v.theta1));
+        x[RULES..].copy_from_slice(s.reals(v.theta2));
+        let x = rk4(
+            |tau, _x: &[f64; 2 * RULES]| {
+                let (qd, dqd, _) = r.at(tau);
+                let mut rate = [0.0; 2 * RULES];
+                for j in 0..2 {
+                    let sj = sliding(g.lambda[j], q[j], dq[j], qd, dqd);
+                    adaptive_rate(&xi[j], -1.0 / g.gamma[j], sj, &mut rate[j * RULES..(j + 1) * RULES]);
+                }
+                rate
+            },
+            t,
+            x,
+            h,
+            1,
+        );
+        if !x.iter().all(|x| x.is_finite()) {
+            return Err(ModelError::NonFinite {
+                what: "the adaptive parameters theta".into(),
+                time: t + h,
+                hint: "check the inputs and gamma1, gamma2".into(),
+            });
+        }
+        s.reals_mut(v.theta1).copy_from_slice(&x[..RULES]);
+        s.reals_mut(v.theta2).copy_from_slice(&x[RULES..]);
+        Ok(())
+    }
+
+    fn restored(&mut self, s: &Store, _ctx: &mut dyn Context) -> ModelResult {
+        // A store restored before initialization may hold unchecked parameters: keep the
+        // current caches then (initialize checks them again).
+        let _ = self.read_parameters(s);
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2_export::testing::Runner;
+
+    /// At q' = 0 the Gaussians are exp(-(c/(pi/24))²) with c = ±pi/6, ±pi/12, 0, i.e.
+    /// exp(-16), exp(-4), 1: xi_3 = 1 / (1 + 2e^-4 + 2e^-16 + 0.001).
+    #[test]
+    fn basis_at_rest_matches_the_closed_form() {
+        let r = Runner::<FuzzyFrictionCompensation>::new(None).unwrap();
+        let xi = r.model.xi(0.0);
+        let den = 1.0 + 2.0 * (-4.0f64).exp() + 2.0 * (-16.0f64).exp() + 0.001;
+        assert!((xi[2] - 1.0 / den).abs() < 1e-15);
+        assert!((xi[1] - (-4.0f64).exp() / den).abs() < 1e-15);
+        assert!((xi[0] - (-16.0f64).exp() / den).abs() < 1e-15);
+        // Far outside the sets the 0.001 dominates: xi -> 0, so F_hat -> 0.
+        let far = r.model.xi(3.0);
+        assert!(far.iter().all(|&x| x < 1e-12));
+    }
+
+    /// At t = 0 with the plant at rest: q_d = 0, q_d' = 0.3, q_d'' = 0; e = 0, e' = -0.3,
+    /// s = -0.3, q_r' = 0.3, q_r'' = 3. tau = H(0) [3, 3] + C(0,0) q_r' + G(0) + F_hat
+    /// - 20 s + 1.5 (sgn(s) = -1), with C(0, 0) = 0, G(0) = [3.7, 1.2], F_hat = 0.1 sum xi.
+    #[test]
+    fn initial_torque_matches_a_hand_computation() {
+        let mut r = Runner::<FuzzyFrictionCompensation>::new(None).unwrap();
+        r.initialize(0.0).unwrap();
+        let den = 1.0 + 2.0 * (-4.0f64).exp() + 2.0 * (-16.0f64).exp();
+        let f_hat = 0.1 * den / (den + 0.001);
+        assert!((r.real("F1_hat") - f_hat).abs() < 1e-15);
+        let expected1 = (5.86 + 2.16) * 3.0 + 3.7 + f_hat + 20.0 * 0.3 + 1.5;
+        let expected2 = (2.16 + 0.96) * 3.0 + 1.2 + f_hat + 20.0 * 0.3 + 1.5;
+        assert!((r.real("tau1") - expected1).abs() < 1e-12, "{}", r.real("tau1"));
+        assert!((r.real("tau2") - expected2).abs() < 1e-12, "{}", r.real("tau2"));
+        assert!((r.real("s1") + 0.3).abs() < 1e-15);
+    }
+
+    /// With the inputs held at rest, e = -0.3 sin t and s(t) = -0.3 cos t - 3 sin t, so over
+    /// [0, h] theta' = -(1/Gamma) s xi(0) integrates to
+    /// theta(h) = 0.1 + (1/Gamma) (0.3 sin h + 3 (1 - cos h)) xi(0).
+    #[test]
+    fn adaptation_integrates_the_law_with_inputs_held() {
+        let mut r = Runner::<FuzzyFrictionCompensation>::new(None).unwrap();
+        r.initialize(0.0).unwrap();
+        let xi = r.model.xi(0.0);
+        let h = 0.01;
+        r.step(h).unwrap();
+        let expected = 0.1 + 1e4 * (0.3 * h.sin() + 3.0 * (1.0 - h.cos())) * xi[2];
+        let got = r.real("theta1[3]");
+        assert!((got - expected).abs() < 1e-9 * expected.abs(), "{got} vs {expected}");
+    }
+
+    #[test]
+    fn uncompensated_baseline_has_no_estimate_and_no_adaptation() {
+        let mut r = Runner::<FuzzyFrictionCompensation>::new(None).unwrap();
+        r.set_integer("mode", 1);
+        r.initialize(0.0).unwrap();
+        assert_eq!(r.real("F1_hat"), 0.0);
+        r.step(0.01).unwrap();
+        assert_eq!(r.real("theta1[3]"), 0.1);
+    }
+
+    #[test]
+    fn rejects_a_zero_gamma() {
+        let mut r = Runner::<FuzzyFrictionCompensation>::new(None).unwrap();
+        r.set_real("gamma2", 0.0);
+        assert!(matches!(r.initialize(0.0), Err(ModelError::InvalidParameter { name, .. }) if name == "gamma2"));
+    }
+}

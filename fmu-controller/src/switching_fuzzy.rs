@@ -1,0 +1,488 @@
+//! Adaptive sliding-mode control with a fuzzy switching term for the inverted pendulum
+//! (section 9.5, SPEC 5).
+//!
+//! ```text
+//! x_d = A sin(w t),  e = x_d - x1,  e' = x_d' - x2,  s = -(k1 e + e')
+//! mu_N = 1/(1+exp(5(s+3))),  mu_Z = exp(-s²),  mu_P = 1/(1+exp(5(s-3)))   (as printed)
+//! phi_i = mu_i / (sum mu + 0.001),  h = theta_h^T phi(s),  theta_h(0) = 0.1 [1 1 1]
+//! theta_h' = +gamma s phi(s),  gamma = 150
+//! u = (1/g(x)) (-f(x) + x_d'' + k1 e' - h)                                  (eq. 9.42)
+//! ```
+//!
+//! f and g are the pendulum's ([`fmu_plant::inverted_pendulum::PendulumParams`]). The sets are
+//! `fuzzy_logic::approximator::switching_sets_9_5`.
+
+use crate::sign::sgn;
+use fmi2_export::{
+    Boolean, Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError,
+    ModelMeta, ModelResult, Real, RealArray, Store,
+};
+use fmu_plant::inverted_pendulum::PendulumParams;
+use fmu_plant::ode::rk4;
+use fuzzy_logic::approximator::{BasisFunctions, adaptive_rate, switching_sets_9_5};
+
+/// Number of fuzzy sets (and adaptive parameters) of the switching term.
+pub const RULES: usize = 3;
+
+/// Which switching term the law uses (Integer parameter `mode`).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// 1: labelled baseline, not simulated in the book: eq. (9.39), h replaced by
+    /// xite·sgn(s) (SPEC 5.4, last line); theta_h is frozen.
+    Sign,
+    /// 2: the book's adaptive fuzzy switching term h = theta_h^T phi(s) (default).
+    Fuzzy,
+}
+
+/// The law's constants (SPEC 5.2–5.4).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Gains {
+    /// Sliding slope k1, 1/s (book: 30).
+    pub k1: f64,
+    /// Adaptation gain gamma (book: 150).
+    pub gamma: f64,
+    /// Switching gain of the sgn baseline and of the logged xite·sgn(s), rad/s² (book: 10.01).
+    pub xite: f64,
+}
+
+impl Default for Gains {
+    fn default() -> Self {
+        Gains { k1: 30.0, gamma: 150.0, xite: 10.01 }
+    }
+}
+
+/// The reference x_d = A sin(w t) and its derivatives.
+#[derive(Copy, Clone, Debug, PartialEq)]
+struct SineReference {
+    amplitude: f64,
+    omega: f64,
+}
+
+impl SineReference {
+    fn at(&self, t: f64) -> (f64, f64, f64) {
+        let (s, c) = (self.omega * t).sin_cos();
+        let (a, w) = (self.amplitude, self.omega);
+        (a * s, a * w * c, -a * w * w * s)
+    }
+}
+
+/// s = -(k1 e + e') with e = x_d - x1, e' = x_d' - x2 (SPEC 5.2).
+fn sliding(k1: f64, x1: f64, x2: f64, xd: f64, dxd: f64) -> f64 {
+    -(k1 * (xd - x1) + (dxd - x2))
+}
+
+/// Handles to the controller's variables.
+#[derive(Copy, Clone, Debug)]
+pub struct Vars {
+    amplitude: Real,
+    omega: Real,
+    k1: Real,
+    gamma: Real,
+    xite: Real,
+    theta_h0: Real,
+    fixed_p: Boolean,
+    mode: Integer,
+    g: Real,
+    mc: Real,
+    m: Real,
+    l: Real,
+    theta: Real,
+    dtheta: Real,
+    u: Real,
+    xite_sgn_s: Real,
+    h: Real,
+    s: Real,
+    e: Real,
+    theta_ref: Real,
+    theta_h: RealArray,
+}
+
+/// The `SwitchingFuzzySMC` FMU model (section 9.5, SPEC 5).
+#[derive(Debug)]
+pub struct SwitchingFuzzySMC {
+    v: Vars,
+    plant: PendulumParams,
+    gains: Gains,
+    reference: SineReference,
+    mode: Mode,
+    basis: BasisFunctions,
+}
+
+impl SwitchingFuzzySMC {
+    fn read_parameters(&mut self, s: &Store) -> ModelResult {
+        let v = self.v;
+        let plant = PendulumParams { g: s[v.g], mc: s[v.mc], m: s[v.m], l: s[v.l] };
+        plant.check()?;
+        let gains = Gains { k1: s[v.k1], gamma: s[v.gamma], xite: s[v.xite] };
+        let bad = |name: &str, x: f64, reason: &str| ModelError::InvalidParameter {
+            name: name.into(),
+            value: x.to_string(),
+            reason: reason.into(),
+        };
+        for (name, x) in [("k1", gains.k1), ("gamma", gains.gamma), ("xite", gains.xite)] {
+            if !(x >= 0.0 && x.is_finite()) {
+                return Err(bad(name, x, "must be finite and >= 0"));
+            }
+        }
+        for (name, x) in [("amplitude", s[v.amplitude]), ("omega", s[v.omega]), ("theta_h0", s[v.theta_h0])] {
+            if !x.is_finite() {
+                return Err(bad(name, x, "must be finite"));
+            }
+        }
+        let mode = match s[v.mode] {
+            1 => Mode::Sign,
+            2 => Mode::Fuzzy,
+            other => {
+                return Err(ModelError::InvalidParameter {
+                    name: "mode".into(),
+                    value: other.to_string(),
+                    reason: "1 (labelled baseline eq. 9.39: h = xite sgn(s)) or 2 (the book's \
+                             adaptive fuzzy switching term)"
+                        .into(),
+                });
+            }
+        };
+        self.plant = plant;
+        self.gains = gains;
+        self.reference = SineReference { amplitude: s[v.amplitude], omega: s[v.omega] };
+        self.mode = mode;
+        self.basis = BasisFunctions::new(vec![switching_sets_9_5(s[v.fixed_p])], 0.001);
+        Ok(())
+    }
+
+    /// The normalised basis phi(s).
+    fn phi(&self, s: f64) -> [f64; RULES] {
+        let mut phi = [0.0; RULES];
+        self.basis.eval(&[s], &mut phi);
+        phi
+    }
+}
+
+const SUMMARY: &str = "Adaptive sliding-mode control of the inverted pendulum with a fuzzy \
+switching term (Liu, <i>Advanced Sliding Mode Control for Mechanical Systems</i>, Ch. 9, \
+example 9.5). The discontinuous term eta sgn(s) of a sliding-mode law is replaced by a fuzzy \
+system h(s) with three sets whose consequents adapt on line. Connect theta, dtheta to the \
+InvertedPendulum's outputs (disturbance = 2: the book's 10 sin t, subtracted) and u to its input. \
+<code>mode</code> = 1 is a labelled baseline that the book does not simulate: eq. (9.39) with \
+h replaced by 10.01 sgn(s).";
+
+impl Model for SwitchingFuzzySMC {
+    type Vars = Vars;
+
+    fn meta() -> ModelMeta {
+        ModelMeta {
+            model_identifier: "SwitchingFuzzySMC",
+            description: "Adaptive SMC with a fuzzy switching term for the inverted pendulum (Liu Ch. 9, section 9.5, SPEC 5)",
+            author: "fsmc-fmu project",
+            version: "1.0.0",
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 50.0,
+                step_size: 1e-3,
+                tolerance: None,
+            },
+            log_categories: &[],
+            documentation: Documentation {
+                book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
+                               section 9.5 (SPEC 5, 6)",
+                summary: SUMMARY,
+                equations: &[
+                    "x_d = amplitude sin(omega t)   (book: 0.1 sin t)",
+                    "e = x_d - x1,  e' = x_d' - x2,  s = -(k1 e + e')",
+                    "mu_N(s) = 1/(1+exp(5(s+3))),  mu_Z(s) = exp(-s²)",
+                    "mu_P(s) = 1/(1+exp(5(s-3)))  as printed (fixed_P = true: 1/(1+exp(-5(s-3))))",
+                    "phi_i(s) = mu_i(s) / (mu_N + mu_Z + mu_P + 0.001)",
+                    "mode 2: h = theta_h^T phi(s),  theta_h' = +gamma s phi(s),  theta_h(0) = theta_h0 [1 1 1]",
+                    "mode 1: h = xite sgn(s)   (eq. 9.39, labelled baseline; theta_h frozen)",
+                    "u = (1/g(x)) (-f(x) + x_d'' + k1 e' - h)   (eq. 9.42)",
+                    "f, g: the InvertedPendulum's (SPEC A.1) at x1 = theta, x2 = dtheta",
+                    "xite_sgn_s = xite sgn(s)   (logged by the book for comparison with h)",
+                ],
+                coupling: "Communication step 1 ms, Gauss-Seidel with the plant first (SPEC 6). \
+                           The outputs are direct feedthrough of theta and dtheta at the same \
+                           communication point (theta_ref depends on no input). The closed \
+                           loop is only marginally stable (see the notes), so coupling delays \
+                           change the amplitude of the residual oscillation: SPEC 6 measured RMS \
+                           e = 0.046 rad in co-simulation against 0.032 rad monolithic.",
+                integration: "The 3 adaptive parameters theta_h[1..3] are integrated inside \
+                              do_step over [t, t+h] by one classical RK4 step with theta, dtheta \
+                              held and the reference evaluated at the stage times (with the \
+                              inputs held the right-hand side does not depend on theta_h).",
+                notes: &[
+                    "Text/code disagreements (SPEC 5.1): the text writes x2' = f + g u + d \
+                     with x(0) = [-pi/60, 0]; the book's code subtracts d = 10 sin t and starts \
+                     at [pi/60, 0]; use the InvertedPendulum with disturbance = 2 and \
+                     theta0 = pi/60 (the book's code). Horizon 50 s (the book model's StopTime).",
+                    "SPEC 5.2: the English code writes x2 = de - dxd, a harmless sign typo (x2 \
+                     only enters f through x2²); here x2 = dtheta is measured.",
+                    "SPEC 5.3: mu_P is printed as the DECREASING sigmoid 1/(1+exp(5(s-3))), \
+                     about 1 for s < 3, so 'P' is not positive; kept as printed. fixed_P = true \
+                     uses the increasing 1/(1+exp(-5(s-3))).",
+                    "SPEC 5.5, and what the loop really does. With u as above f and g cancel \
+                     and s' = -h - 10 sin t exactly; sliding would need h to follow -10 sin t \
+                     (the equivalent value of eta sgn(s)), as the book claims. But h = \
+                     theta_h^T phi(s) with theta_h' = gamma s phi acts as an integral of s: \
+                     h' = gamma |phi|² s + ..., with |phi|² = 1/2 near s = 0 (phi = [~0, ~1/2, \
+                     ~1/2]). The loop s'' = -gamma |phi|² s - 10 cos t is an UNDAMPED \
+                     oscillator, at sqrt(75) = 8.66 rad/s for small s and up to sqrt(150) = \
+                     12.2 rad/s where one set dominates, excited by s(0) = 30 pi/60 - 0.1 = \
+                     1.47.",
+                    "Measured on the closed loop with the InvertedPendulum (Gauss-Seidel, 1 ms, \
+                     50 s; fmu-controller/tests/section_9_5.rs): s and h oscillate at 9.81 \
+                     rad/s (1.56 Hz); max |s| is 1.81 over 0-5 s, 2.62 over 20-25 s and 2.35 \
+                     over 45-50 s, so the oscillation does not decay (it grows, then holds as \
+                     a limit cycle); h swings up to ±31 (the disturbance is ±10) and RMS(h + \
+                     10 sin t) = 15.0 over 5-50 s, so h does NOT follow eta sgn(s). Tracking \
+                     stays bounded: max |e| = 0.081 rad after 2 s, RMS e = 0.045 rad over \
+                     50 s (0.036 rad over 0-10 s). At a 0.1 ms step (near the continuous \
+                     loop) the oscillation is the same phenomenon: 9.21 rad/s, max |s| 1.69 \
+                     -> 1.88 slowly growing, RMS e = 0.034 rad (SPEC 6: 0.032 monolithic), so \
+                     the 1 ms coupling only enlarges it. The sgn baseline (mode 1) slides: max \
+                     |e| = 0.0006 rad, but its total variation of u after 2 s is 96 times the \
+                     fuzzy law's (244462 N against 2545 N).",
+                    "mode = 1 is a labelled baseline, not simulated in the book (eq. 9.39): h \
+                     replaced by xite sgn(s), which slides but chatters at the communication \
+                     step.",
+                    "Outputs: e = x_d - theta (the book's sign), s, h (the switching term used \
+                     in u), xite_sgn_s, theta_ref = x_d.",
+                ],
+            },
+            resources: &[],
+        }
+    }
+
+    fn declare(d: &mut Declarer) -> Vars {
+        let gains = Gains::default();
+        let p = PendulumParams::default();
+        let amplitude = d
+            .real("amplitude")
+            .describe("reference amplitude of x_d = A sin(w t) (book: 0.1)")
+            .unit("rad")
+            .parameter(0.1);
+        let omega = d.real("omega").describe("reference angular frequency (book: 1)").unit("rad/s").parameter(1.0);
+        let k1 = d.real("k1").describe("sliding slope k1 (book: 30)").unit("1/s").min(0.0).parameter(gains.k1);
+        let gamma = d.real("gamma").describe("adaptation gain gamma (book: 150)").min(0.0).parameter(gains.gamma);
+        let xite = d
+            .real("xite")
+            .describe("switching gain eta of the sgn baseline and of xite_sgn_s (book: 10 + 0.01)")
+            .unit("rad/s2")
+            .min(0.0)
+            .parameter(gains.xite);
+        let theta_h0 = d
+            .real("theta_h0")
+            .describe("initial value of every adaptive consequent (book: 0.1)")
+            .unit("rad/s2")
+            .parameter(0.1);
+        let fixed_p = d
+            .boolean("fixed_P")
+            .describe("false: mu_P as printed, 1/(1+exp(5(s-3))) (decreasing); true: 1/(1+exp(-5(s-3)))")
+            .parameter(false);
+        let mode = d
+            .integer("mode")
+            .describe("2: adaptive fuzzy switching term (book); 1: labelled baseline eq. 9.39, h = xite sgn(s)")
+            .min(1)
+            .max(2)
+            .parameter(2);
+        let g = d.real("g").describe("gravity in the controller's model").unit("m/s2").min(0.0).parameter(p.g);
+        let mc = d.real("mc").describe("cart mass in the controller's model").unit("kg").min(0.0).parameter(p.mc);
+        let m = d.real("m").describe("pole mass in the controller's model").unit("kg").min(0.0).parameter(p.m);
+        let l = d.real("l").describe("pole half length in the controller's model").unit("m").min(0.0).parameter(p.l);
+        let theta = d.real("theta").describe("measured pole angle x1").unit("rad").input(0.0);
+        let dtheta = d.real("dtheta").describe("measured pole rate x2").unit("rad/s").input(0.0);
+        let both = [theta.into(), dtheta.into()];
+        let u = d.real("u").describe("control force on the cart (eq. 9.42)").unit("N").depends_on(&both).output();
+        let xite_sgn_s = d
+            .real("xite_sgn_s")
+            .describe("xite sgn(s), logged for comparison with h")
+            .unit("rad/s2")
+            .depends_on(&both)
+            .output();
+        let h = d
+            .real("h")
+            .describe("switching term used in u: theta_h^T phi(s) (mode 2) or xite sgn(s) (mode 1)")
+            .unit("rad/s2")
+            .depends_on(&both)
+            .output();
+        let s = d.real("s").describe("sliding variable s = -(k1 e + e')").unit("rad/s").depends_on(&both).output();
+        let e = d.real("e").describe("tracking error e = x_d - theta (the book's sign)").unit("rad").depends_on(&[theta.into()]).output();
+        let theta_ref = d.real("theta_ref").describe("reference angle x_d").unit("rad").depends_on(&[]).output();
+        let theta_h = d
+            .real_array("theta_h", RULES)
+            .describe("adaptive consequents of the fuzzy switching term (N, Z, P)")
+            .unit("rad/s2")
+            .local(0.1);
+        Vars {
+            amplitude,
+            omega,
+            k1,
+            gamma,
+            xite,
+            theta_h0,
+            fixed_p,
+            mode,
+            g,
+            mc,
+            m,
+            l,
+            theta,
+            dtheta,
+            u,
+            xite_sgn_s,
+            h,
+            s,
+            e,
+            theta_ref,
+            theta_h,
+        }
+    }
+
+    fn new(vars: Vars, _ctx: &mut dyn Context) -> ModelResult<Self> {
+        Ok(SwitchingFuzzySMC {
+            v: vars,
+            plant: PendulumParams::default(),
+            gains: Gains::default(),
+            reference: SineReference { amplitude: 0.1, omega: 1.0 },
+            mode: Mode::Fuzzy,
+            basis: BasisFunctions::new(vec![switching_sets_9_5(false)], 0.001),
+        })
+    }
+
+    fn initialize(&mut self, t: f64, s: &mut Store, ctx: &mut dyn Context) -> ModelResult {
+        self.read_parameters(s)?;
+        let h0 = s[self.v.theta_h0];
+        s.reals_mut(self.v.theta_h).fill(h0);
+        self.outputs(t, s, ctx)
+    }
+
+    fn outputs(&mut self, t: f64, st: &mut Store, _ctx: &mut dyn Context) -> ModelResult {
+        let v = self.v;
+        let (x1, x2) = (st[v.theta], st[v.dtheta]);
+        let (xd, dxd, ddxd) = self.reference.at(t);
+        let e = xd - x1;
+        let de = dxd - x2;
+        let s = sliding(self.gains.k1, x1, x2, xd, dxd);
+        let xite_sgn_s = self.gains.xite * sgn(s);
+        let h = match self.mode {
+            Mode::Sign => xite_sgn_s,
+            Mode::Fuzzy => {
+                let phi = self.phi(s);
+                st.reals(v.theta_h).iter().zip(phi).map(|(a, b)| a * b).sum()
+            }
+        };
+        let gain = self.plant.gain(x1);
+        let u = (-self.plant.f(x1, x2) + ddxd + self.gains.k1 * de - h) / gain;
+        if !u.is_finite() {
+            return Err(ModelError::NonFinite {
+                what: "the control u".into(),
+                time: t,
+                hint: format!(
+                    "g(x) = {gain} at theta = {x1} rad (it vanishes at theta = ±pi/2); check \
+                     the measured inputs and theta_h"
+                ),
+            });
+        }
+        st[v.u] = u;
+        st[v.xite_sgn_s] = xite_sgn_s;
+        st[v.h] = h;
+        st[v.s] = s;
+        st[v.e] = e;
+        st[v.theta_ref] = xd;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, st: &mut Store, _ctx: &mut dyn Context) -> ModelResult {
+        if self.mode == Mode::Sign {
+            return Ok(());
+        }
+        let v = self.v;
+        let (x1, x2) = (st[v.theta], st[v.dtheta]);
+        let (k1, gamma, r) = (self.gains.k1, self.gains.gamma, self.reference);
+        let mut x = [0.0; RULES];
+        x.copy_from_slice(st.reals(v.theta_h));
+        let x = rk4(
+            |tau, _x: &[f64; RULES]| {
+                let (xd, dxd, _) = r.at(tau);
+                let s = sliding(k1, x1, x2, xd, dxd);
+                let mut rate = [0.0; RULES];
+                adaptive_rate(&self.phi(s), gamma, s, &mut rate);
+                rate
+            },
+            t,
+            x,
+            h,
+            1,
+        );
+        if !x.iter().all(|x| x.is_finite()) {
+            return Err(ModelError::NonFinite {
+                what: "the adaptive parameters theta_h".into(),
+                time: t + h,
+                hint: "check the inputs and gamma".into(),
+            });
+        }
+        st.reals_mut(v.theta_h).copy_from_slice(&x);
+        Ok(())
+    }
+
+    fn restored(&mut self, s: &Store, _ctx: &mut dyn Context) -> ModelResult {
+        let _ = self.read_parameters(s);
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2_export::testing::Runner;
+
+    /// At s = 0: mu_N = 1/(1+e^15), mu_Z = 1, mu_P (printed) = 1/(1+e^-15) ≈ 1.
+    #[test]
+    fn basis_at_zero_is_half_z_half_printed_p() {
+        let r = Runner::<SwitchingFuzzySMC>::new(None).unwrap();
+        let phi = r.model.phi(0.0);
+        let (n, z, p) = (1.0 / (1.0 + 15f64.exp()), 1.0, 1.0 / (1.0 + (-15f64).exp()));
+        let den = n + z + p + 0.001;
+        for (got, want) in phi.iter().zip([n / den, z / den, p / den]) {
+            assert!((got - want).abs() < 1e-15, "{got} vs {want}");
+        }
+    }
+
+    /// At t = 0 with theta = pi/60, dtheta = 0: e = -pi/60, e' = 0.1, s = 30 pi/60 - 0.1;
+    /// u = (-f + 0 + 30·0.1 - h)/g with h = 0.1 (phi sums to Σmu/(Σmu+0.001)).
+    #[test]
+    fn initial_control_matches_a_hand_computation() {
+        let mut r = Runner::<SwitchingFuzzySMC>::new(None).unwrap();
+        let x1 = std::f64::consts::PI / 60.0;
+        r.set_real("theta", x1);
+        r.initialize(0.0).unwrap();
+        let s = 30.0 * x1 - 0.1;
+        assert!((r.real("s") - s).abs() < 1e-14);
+        let mu = [1.0 / (1.0 + (5.0 * (s + 3.0)).exp()), (-s * s).exp(), 1.0 / (1.0 + (5.0 * (s - 3.0)).exp())];
+        let sum: f64 = mu.iter().sum();
+        let h = 0.1 * sum / (sum + 0.001);
+        assert!((r.real("h") - h).abs() < 1e-15);
+        let p = PendulumParams::default();
+        let u = (-p.f(x1, 0.0) + 3.0 - h) / p.gain(x1);
+        assert!((r.real("u") - u).abs() < 1e-12);
+        assert!((r.real("xite_sgn_s") - 10.01).abs() < 1e-15);
+    }
+
+    #[test]
+    fn sign_baseline_uses_xite_sgn_s_and_freezes_theta_h() {
+        let mut r = Runner::<SwitchingFuzzySMC>::new(None).unwrap();
+        r.set_integer("mode", 1);
+        r.set_real("theta", 0.05);
+        r.initialize(0.0).unwrap();
+        assert_eq!(r.real("h"), 10.01);
+        r.step(0.01).unwrap();
+        assert_eq!(r.real("theta_h[2]"), 0.1);
+    }
+
+    #[test]
+    fn fixed_p_makes_p_increasing() {
+        let mut r = Runner::<SwitchingFuzzySMC>::new(None).unwrap();
+        r.set_boolean("fixed_P", true);
+        r.initialize(0.0).unwrap();
+        let phi = r.model.phi(6.0);
+        assert!(phi[2] > 0.99, "{phi:?}");
+    }
+}
