@@ -65,7 +65,13 @@ pub fn parse(text: &str) -> Result<Element, String> {
     reader.config_mut().trim_text(true);
     let mut stack: Vec<Element> = Vec::new();
     let mut root: Option<Element> = None;
-    let line_at = |pos: usize| text[..pos.min(text.len())].matches('\n').count() + 1;
+    // `pos` is where the reader stood before the event, which may be before
+    // skipped whitespace: count lines up to the next '<'.
+    let line_at = |pos: usize| {
+        let pos = pos.min(text.len());
+        let tag = text[pos..].find('<').map_or(pos, |i| pos + i);
+        text[..tag].matches('\n').count() + 1
+    };
     loop {
         let pos = usize::try_from(reader.buffer_position()).unwrap_or(usize::MAX);
         let event = reader
