@@ -128,27 +128,14 @@ def test_defines_all_34_fmi2_functions(shared_object: Path):
     assert not not_code, f"not functions in the text section: {not_code}"
 
 
-# fmi-sys 0.6 (the bindgen bindings the ABI uses) defines `#[no_mangle] extern "C" fn
-# callback_log` for its importer-side logger (src/fmi2/logger.rs), and rustc exports every
-# `#[no_mangle]` item of a dependency from a cdylib. Reported to the ABI engineer; checked
-# separately below so that the strict test catches anything else.
-KNOWN_FOREIGN_EXPORTS = frozenset({"callback_log"})
-
-
 def test_exports_nothing_but_fmi2_functions(shared_object: Path):
     symbols = _defined_dynamic_symbols(shared_object)
-    extra = sorted(n for n in symbols if n not in FMI2_FUNCTIONS | KNOWN_FOREIGN_EXPORTS)
+    extra = sorted(n for n in symbols if n not in FMI2_FUNCTIONS)
     assert not extra, (
         f"{shared_object.name} exports {extra}: names besides the 34 fmi2 functions clash "
-        "between FMUs loaded into one process (tell the fmi2-export ABI engineer)"
+        "between FMUs loaded into one process (tell the fmi2-export ABI engineer; fmi-sys's "
+        "`callback_log` was one such symbol)"
     )
-
-
-@pytest.mark.xfail(strict=True, reason="fmi-sys 0.6 exports its importer logger `callback_log` "
-                   "from every cdylib that links it; to be removed by the ABI (fmi2-export)")
-def test_exports_no_fmi_sys_logger_symbol(shared_object: Path):
-    leaked = sorted(KNOWN_FOREIGN_EXPORTS & _defined_dynamic_symbols(shared_object).keys())
-    assert not leaked, f"{shared_object.name} exports {leaked} (from fmi-sys)"
 
 
 def test_needs_only_the_c_runtime(shared_object: Path):
