@@ -1,9 +1,9 @@
 //! Writing observations to CSV.
 //!
 //! Format: a header row `time,<component>.<variable>,...`, then one row per
-//! observed communication point. Reals are written with Rust's `{}` for f64
-//! (the shortest text that parses back to the same number), Integers as
-//! integers, Booleans as `1`/`0`, Strings as text (quoted when needed).
+//! observed communication point. Reals are written as Python's `repr` writes
+//! them ([`crate::value::format_real`]: the shortest text that parses back to
+//! the same number), Integers as integers, Booleans as `1`/`0`, Strings as text (quoted when needed).
 
 use std::path::{Path, PathBuf};
 
@@ -76,7 +76,7 @@ impl CsvRecorder {
 impl Observer for CsvRecorder {
     fn observe(&mut self, time: f64, values: &[Value]) -> Result<()> {
         self.row.clear();
-        self.row.push(format!("{time}"));
+        self.row.push(crate::value::format_real(time));
         self.row.extend(values.iter().map(|v| v.to_string()));
         self.writer.write_record(&self.row).map_err(|source| Error::Csv {
             path: self.path.clone(),

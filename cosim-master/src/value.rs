@@ -85,14 +85,99 @@ pub enum Value {
 }
 
 impl fmt::Display for Value {
-    /// Shortest text that parses back to the same value (`{}` of f64 round-trips);
-    /// Booleans are written as `1`/`0` so that result files stay numeric.
+    /// Reals as [`format_real`] (round-trips, same text as Python's `repr`);
+    /// Booleans as `1`/`0` so that result files stay numeric.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Value::Real(v) => write!(f, "{v}"),
+            Value::Real(v) => f.write_str(&format_real(*v)),
             Value::Integer(v) => write!(f, "{v}"),
             Value::Boolean(v) => f.write_str(if *v { "1" } else { "0" }),
             Value::String(v) => f.write_str(v),
+        }
+    }
+}
+
+/// The shortest text that parses back to exactly `v`, spelled as Python's
+/// `repr(float)`: fixed notation with at least one decimal (`1.0`, `0.001`)
+/// for decimal exponents -4..=15, otherwise scientific with a signed
+/// two-digit exponent (`1e-05`, `9.643749239819588e-22`, `1e+16`); `nan`,
+/// `inf`, `-inf`. So result files of `cosim` and of the project's Python
+/// masters are byte-identical when the numbers are.
+pub fn format_real(v: f64) -> String {
+    if v.is_nan() {
+        return "nan".to_string();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "inf" } else { "-inf" }.to_string();
+    }
+    let sign = if v.is_sign_negative() { "-" } else { "" };
+    if v == 0.0 {
+        return format!("{sign}0.0");
+    }
+    // Rust's `{:e}` gives the shortest round-trip digits: "d.ddde<exp>".
+    let sci = format!("{:e}", v.abs());
+    let (mantissa, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
+    let exp: i32 = exp.parse().unwrap_or(0);
+    let digits: String = mantissa.chars().filter(|c| c.is_ascii_digit()).collect();
+    if (-4..16).contains(&exp) {
+        if exp >= 0 {
+            let int_len = exp as usize + 1;
+            let (int_part, frac) = if digits.len() > int_len {
+                (digits[..int_len].to_string(), digits[int_len..].to_string())
+            } else {
+                (format!("{digits:0<int_len$}"), "0".to_string())
+            };
+            format!("{sign}{int_part}.{frac}")
+        } else {
+            let zeros = "0".repeat((-exp - 1) as usize);
+            format!("{sign}0.{zeros}{digits}")
+        }
+    } else {
+        let (first, rest) = digits.split_at(1);
+        let dot = if rest.is_empty() { String::new() } else { format!(".{rest}") };
+        let esign = if exp < 0 { '-' } else { '+' };
+        format!("{sign}{first}{dot}e{esign}{:02}", exp.abs())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Expected strings are Python 3's `repr` of the same doubles.
+    #[test]
+    fn reals_are_written_like_python_repr() {
+        let cases: [(f64, &str); 18] = [
+            (0.0, "0.0"),
+            (-0.0, "-0.0"),
+            (1.0, "1.0"),
+            (10.0, "10.0"),
+            (0.1, "0.1"),
+            (0.001, "0.001"),
+            (0.0001, "0.0001"),
+            (1e-5, "1e-05"),
+            (1234.5, "1234.5"),
+            (-0.308996938995747, "-0.308996938995747"),
+            (0.19999999999999996, "0.19999999999999996"),
+            (9.643749239819588e-22, "9.643749239819588e-22"),
+            (9999999999999998.0, "9999999999999998.0"),
+            (1e16, "1e+16"),
+            (1.2345678901234568e17, "1.2345678901234568e+17"),
+            (5e-324, "5e-324"),
+            (f64::INFINITY, "inf"),
+            (f64::NAN, "nan"),
+        ];
+        for (v, expected) in cases {
+            assert_eq!(format_real(v), expected, "{v:e}");
+        }
+    }
+
+    #[test]
+    fn reals_round_trip() {
+        let mut x = 0.1234567890123f64;
+        for _ in 0..2000 {
+            x = (x * 7.3 + 1e-3).sin() * 10f64.powi(((x * 1000.0) as i32) % 40 - 20);
+            assert_eq!(format_real(x).parse::<f64>().unwrap(), x);
         }
     }
 }

@@ -40,13 +40,14 @@ fn check_9_1(folder: &str, mode: i32) {
     assert_eq!(param(&sys, "plant", "d_amp"), &Value::Real(5.0));
     assert_eq!(param(&sys, "plant", "d_center"), &Value::Real(5.0));
     assert_eq!(param(&sys, "plant", "d_width"), &Value::Real(0.5));
-    // SPEC 1.2-1.3: c = 25, D = 5, eta = D + 0.15, x_d = sin t.
+    // SPEC 1.2-1.3: c = 25, D = 5, xite = D + 0.15, x_d = sin t.
     assert_eq!(param(&sys, "ctrl", "c"), &Value::Real(25.0));
     assert_eq!(param(&sys, "ctrl", "D"), &Value::Real(5.0));
-    assert_eq!(param(&sys, "ctrl", "eta"), &Value::Real(5.0 + 0.15));
+    // The FMU splits the book's xite = D + 0.15 into D and the margin eta.
+    assert_eq!(param(&sys, "ctrl", "eta"), &Value::Real(0.15));
     assert_eq!(param(&sys, "ctrl", "mode"), &Value::Integer(mode));
     assert_eq!(param(&sys, "ctrl", "ref_amp"), &Value::Real(1.0));
-    assert_eq!(param(&sys, "ctrl", "ref_freq"), &Value::Real(1.0));
+    assert_eq!(param(&sys, "ctrl", "ref_omega"), &Value::Real(1.0));
 
     let conns: Vec<_> = sys
         .connections
