@@ -18,5 +18,8 @@ pub fn models() -> Vec<Entry> {
         entry::<fmu_controller::FuzzyEquivalentSMC>("FuzzyEquivalentSMC"),
         entry::<fmu_controller::FuzzySwitchGainSMC>("FuzzySwitchGainSMC"),
         entry::<fmu_controller::FuzzyApproxSMC>("FuzzyApproxSMC"),
+        entry::<fmu_plant::TwoLinkManipulator>("TwoLinkManipulator"),
+        entry::<fmu_controller::FuzzyFrictionCompensation>("FuzzyFrictionCompensation"),
+        entry::<fmu_controller::SwitchingFuzzySMC>("SwitchingFuzzySMC"),
     ]
 }

@@ -21,7 +21,7 @@ pub(crate) unsafe fn array<'a, T>(p: *const T, n: usize, name: &'static str) -> 
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
-/// The host output array `p[0..n]` (see [`array`]).
+/// The host output array `p[0..n]` (see [`array()`]).
 ///
 /// # Safety
 /// A non-NULL `p` must point to `n` writable values (initialized: plain C scalars or
@@ -56,7 +56,7 @@ pub(crate) unsafe fn out<'a, T>(p: *mut T) -> Option<&'a mut T> {
 /// The host's array of C strings as `CStr`s (`None` for NULL entries).
 ///
 /// # Safety
-/// As for [`array`]; every non-NULL entry must be a NUL-terminated string valid for `'a`.
+/// As for [`array()`]; every non-NULL entry must be a NUL-terminated string valid for `'a`.
 pub(crate) unsafe fn strings<'a>(
     p: *const *const c_char,
     n: usize,

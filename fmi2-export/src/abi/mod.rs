@@ -3,8 +3,9 @@
 //! [`export_fmu!`](crate::export_fmu) generates, in a model's `cdylib` crate, the 34 unprefixed
 //! FMI 2.0 common and co-simulation functions. Each is a one-line shim that forwards to the
 //! generic function of the same name here (`fmi2DoStep` → [`do_step::<M>`](do_step)), and
-//! each is checked at compile time against the header's typedef (`fmi2DoStepTYPE`) from
-//! bindgen's [`sys`].
+//! each is checked at compile time against the header's typedef (`fmi2DoStepTYPE`) in
+//! [`sys`], a mirror of the official headers that this crate's tests check against bindgen's
+//! `fmi_sys::fmi2`.
 //!
 //! The functions here turn C arguments into slices, strings and references (NULL arrays of
 //! non-zero length become errors the instance logs), find the instance behind the component
@@ -23,9 +24,7 @@
 mod args;
 mod export;
 mod host;
-
-/// Bindgen's FMI 2.0 types and typedefs from the official headers (`fmi-sys`).
-pub use fmi_sys::fmi2 as sys;
+pub mod sys;
 
 use crate::instance::{FmuType, Instance, InstantiateArgs, StatusKind};
 use crate::model::Model;
