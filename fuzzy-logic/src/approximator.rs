@@ -66,7 +66,10 @@ impl BasisFunctions {
     /// A basis from the sets of each input (first input varies slowest in the
     /// rule index) and the denominator offset.
     pub fn new(sets_per_input: Vec<Vec<BasisSet>>, denominator_offset: f64) -> Self {
-        Self { sets: sets_per_input, denominator_offset }
+        Self {
+            sets: sets_per_input,
+            denominator_offset,
+        }
     }
 
     /// Number of inputs.
@@ -199,7 +202,10 @@ pub fn switching_sets_9_5(fixed_p: bool) -> Vec<BasisSet> {
     let p_slope = if fixed_p { 5.0 } else { -5.0 };
     vec![
         BasisSet::Mf(MembershipFunction::Sigmf { a: -5.0, c: -3.0 }),
-        BasisSet::BookGaussian { center: 0.0, width: 1.0 },
+        BasisSet::BookGaussian {
+            center: 0.0,
+            width: 1.0,
+        },
         BasisSet::Mf(MembershipFunction::Sigmf { a: p_slope, c: 3.0 }),
     ]
 }

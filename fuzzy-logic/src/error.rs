@@ -18,7 +18,9 @@ pub enum FuzzyError {
         found: usize,
     },
     /// The caller passed a different number of output slots than the system declares.
-    #[error("fuzzy system '{system}' has {expected} output(s), but the output buffer holds {found}")]
+    #[error(
+        "fuzzy system '{system}' has {expected} output(s), but the output buffer holds {found}"
+    )]
     WrongOutputCount {
         /// Name of the fuzzy system.
         system: String,
@@ -28,7 +30,9 @@ pub enum FuzzyError {
         found: usize,
     },
     /// An input value is NaN or infinite.
-    #[error("input {index} ('{name}') of fuzzy system '{system}' is {value}; inputs must be finite numbers")]
+    #[error(
+        "input {index} ('{name}') of fuzzy system '{system}' is {value}; inputs must be finite numbers"
+    )]
     NonFiniteInput {
         /// Name of the fuzzy system.
         system: String,
@@ -61,7 +65,9 @@ pub enum FuzzyError {
     /// An [`Evaluator`](crate::Evaluator) was used with a system larger than
     /// the one it was built for (its scratch buffers would have to grow, and
     /// `eval` never allocates).
-    #[error("evaluator was built for a smaller system than '{system}'; build it with Evaluator::new(&fis)")]
+    #[error(
+        "evaluator was built for a smaller system than '{system}'; build it with Evaluator::new(&fis)"
+    )]
     EvaluatorMismatch {
         /// Name of the fuzzy system passed to `eval`.
         system: String,
@@ -71,7 +77,9 @@ pub enum FuzzyError {
     InvalidConfig(String),
     /// The buffers given to [`BasisFunctions`](crate::BasisFunctions) do not
     /// match its number of inputs or rules.
-    #[error("basis functions expect {expected_inputs} input(s) and {expected_rules} rule slot(s), got {found_inputs} and {found_rules}")]
+    #[error(
+        "basis functions expect {expected_inputs} input(s) and {expected_rules} rule slot(s), got {found_inputs} and {found_rules}"
+    )]
     BasisSizeMismatch {
         /// Number of inputs of the basis.
         expected_inputs: usize,

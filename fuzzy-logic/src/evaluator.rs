@@ -26,7 +26,9 @@
 //!    `sum w_r z_r / sum w_r` (wtaver) or `sum w_r z_r` (wtsum).
 
 use crate::error::FuzzyError;
-use crate::fis::{AggMethod, AndMethod, Connective, DefuzzMethod, Fis, FisKind, ImpMethod, OrMethod, OutputMf};
+use crate::fis::{
+    AggMethod, AndMethod, Connective, DefuzzMethod, Fis, FisKind, ImpMethod, OrMethod, OutputMf,
+};
 
 /// Options of an [`Evaluator`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,7 +42,10 @@ pub struct EvalOptions {
 
 impl Default for EvalOptions {
     fn default() -> Self {
-        Self { grid_points: DEFAULT_GRID_POINTS, clip_inputs: false }
+        Self {
+            grid_points: DEFAULT_GRID_POINTS,
+            clip_inputs: false,
+        }
     }
 }
 
@@ -107,7 +112,11 @@ impl Evaluator {
         fis.validate()?;
         let input_mfs: usize = fis.inputs.iter().map(|v| v.mfs.len()).sum();
         let max_output_mfs = fis.outputs.iter().map(|v| v.mfs.len()).max().unwrap_or(0);
-        let points = if fis.kind == FisKind::Mamdani { options.grid_points } else { 0 };
+        let points = if fis.kind == FisKind::Mamdani {
+            options.grid_points
+        } else {
+            0
+        };
         Ok(Self {
             options,
             invalid: None,
@@ -148,14 +157,21 @@ impl Evaluator {
             Ok(report) => report,
             Err(_) => {
                 outputs.fill(f64::NAN);
-                EvalReport { any_rule_fired: false }
+                EvalReport {
+                    any_rule_fired: false,
+                }
             }
         }
     }
 
     /// As [`eval`](Self::eval), returning the error instead of NaN outputs.
     /// Allocation-free except when building the error value.
-    pub fn try_eval(&mut self, fis: &Fis, inputs: &[f64], outputs: &mut [f64]) -> Result<EvalReport, FuzzyError> {
+    pub fn try_eval(
+        &mut self,
+        fis: &Fis,
+        inputs: &[f64],
+        outputs: &mut [f64],
+    ) -> Result<EvalReport, FuzzyError> {
         if let Some(error) = &self.invalid {
             return Err(error.clone());
         }
@@ -190,7 +206,9 @@ impl Evaluator {
             for (out, var) in outputs.iter_mut().zip(&fis.outputs) {
                 *out = var.midpoint();
             }
-            return Ok(EvalReport { any_rule_fired: false });
+            return Ok(EvalReport {
+                any_rule_fired: false,
+            });
         }
         match fis.kind {
             FisKind::Sugeno => self.sugeno(fis, inputs, total_w, outputs),
@@ -200,7 +218,9 @@ impl Evaluator {
                 }
             }
         }
-        Ok(EvalReport { any_rule_fired: true })
+        Ok(EvalReport {
+            any_rule_fired: true,
+        })
     }
 
     fn check_capacity(&self, fis: &Fis) -> Result<(), FuzzyError> {
@@ -210,18 +230,25 @@ impl Evaluator {
         let fits = fis.inputs.len() == self.input_count
             && input_mfs <= self.input_mu.len()
             && fis.rules.len() <= self.firing.len()
-            && (fis.kind == FisKind::Sugeno || (points >= 2 && max_output_mfs * points <= self.grid_mu.len()));
+            && (fis.kind == FisKind::Sugeno
+                || (points >= 2 && max_output_mfs * points <= self.grid_mu.len()));
         if fits {
             Ok(())
         } else {
-            Err(FuzzyError::EvaluatorMismatch { system: fis.name.clone() })
+            Err(FuzzyError::EvaluatorMismatch {
+                system: fis.name.clone(),
+            })
         }
     }
 
     fn compute_input_mu(&mut self, fis: &Fis, inputs: &[f64]) {
         let mut k = 0;
         for (var, &raw) in fis.inputs.iter().zip(inputs) {
-            let x = if self.options.clip_inputs { raw.clamp(var.range[0], var.range[1]) } else { raw };
+            let x = if self.options.clip_inputs {
+                raw.clamp(var.range[0], var.range[1])
+            } else {
+                raw
+            };
             for mf in &var.mfs {
                 self.input_mu[k] = mf.mf.eval(x);
                 k += 1;
@@ -238,11 +265,18 @@ impl Evaluator {
             let mut start = 0;
             for (var, &which) in fis.inputs.iter().zip(&rule.antecedent) {
                 let value = if which > 0 {
-                    self.input_mu.get(start + which as usize - 1).copied().unwrap_or(0.0)
+                    self.input_mu
+                        .get(start + which as usize - 1)
+                        .copied()
+                        .unwrap_or(0.0)
                 } else if which == 0 {
                     if is_and { 1.0 } else { 0.0 }
                 } else {
-                    1.0 - self.input_mu.get(start + which.unsigned_abs() as usize - 1).copied().unwrap_or(0.0)
+                    1.0 - self
+                        .input_mu
+                        .get(start + which.unsigned_abs() as usize - 1)
+                        .copied()
+                        .unwrap_or(0.0)
                 };
                 acc = Some(match acc {
                     None => value,
@@ -265,7 +299,9 @@ impl Evaluator {
                 } else {
                     match var.mfs.get(which as usize - 1).map(|m| &m.mf) {
                         Some(OutputMf::Constant(c)) => *c,
-                        Some(OutputMf::Linear(p)) => linear_output(p, inputs, self.options.clip_inputs, fis),
+                        Some(OutputMf::Linear(p)) => {
+                            linear_output(p, inputs, self.options.clip_inputs, fis)
+                        }
                         _ => 0.0,
                     }
                 };
@@ -324,7 +360,11 @@ impl Evaluator {
 fn linear_output(p: &[f64], inputs: &[f64], clip: bool, fis: &Fis) -> f64 {
     let mut out = 0.0;
     for ((&raw, &coefficient), var) in inputs.iter().zip(p).zip(&fis.inputs) {
-        let x = if clip { raw.clamp(var.range[0], var.range[1]) } else { raw };
+        let x = if clip {
+            raw.clamp(var.range[0], var.range[1])
+        } else {
+            raw
+        };
         out += x * coefficient;
     }
     out + p.get(inputs.len()).copied().unwrap_or(0.0)
@@ -410,7 +450,9 @@ pub fn defuzzify(method: DefuzzMethod, mf: &[f64], lo: f64, step: f64, midpoint:
             lo + step * index as f64
         }
         DefuzzMethod::Mom => {
-            let Some(max) = fold(mf, c_max) else { return midpoint };
+            let Some(max) = fold(mf, c_max) else {
+                return midpoint;
+            };
             let mut sum = 0.0;
             let mut count = 0_u32;
             for (k, &mu) in mf.iter().enumerate() {
@@ -422,7 +464,9 @@ pub fn defuzzify(method: DefuzzMethod, mf: &[f64], lo: f64, step: f64, midpoint:
             lo + step * sum / f64::from(count)
         }
         DefuzzMethod::Som | DefuzzMethod::Lom => {
-            let Some(max) = fold(mf, c_max) else { return midpoint };
+            let Some(max) = fold(mf, c_max) else {
+                return midpoint;
+            };
             let largest = method == DefuzzMethod::Lom;
             // fis.c starts from +-(2^31 - 1).
             let limit = 2.0_f64.powi(31) - 1.0;
@@ -432,7 +476,11 @@ pub fn defuzzify(method: DefuzzMethod, mf: &[f64], lo: f64, step: f64, midpoint:
                 if mu == max {
                     let x = lo + step * k as f64;
                     let distance = if x > 0.0 { x } else { -x };
-                    let better = if largest { best_distance < distance } else { best_distance > distance };
+                    let better = if largest {
+                        best_distance < distance
+                    } else {
+                        best_distance > distance
+                    };
                     if better {
                         best_distance = distance;
                         best_index = k;

@@ -134,7 +134,10 @@ pub struct NamedMf<M = MembershipFunction> {
 impl<M> NamedMf<M> {
     /// A labelled membership function.
     pub fn new(name: impl Into<String>, mf: M) -> Self {
-        Self { name: name.into(), mf }
+        Self {
+            name: name.into(),
+            mf,
+        }
     }
 }
 
@@ -155,7 +158,11 @@ pub struct FuzzyVariable<M = MembershipFunction> {
 impl<M> FuzzyVariable<M> {
     /// A variable without sets.
     pub fn new(name: impl Into<String>, range: [f64; 2]) -> Self {
-        Self { name: name.into(), range, mfs: Vec::new() }
+        Self {
+            name: name.into(),
+            range,
+            mfs: Vec::new(),
+        }
     }
 
     /// Adds a labelled set (builder style).
@@ -201,12 +208,22 @@ pub struct Rule {
 impl Rule {
     /// An AND rule of weight 1.
     pub fn and(antecedent: Vec<i32>, consequent: Vec<i32>) -> Self {
-        Self { antecedent, consequent, weight: 1.0, connective: Connective::And }
+        Self {
+            antecedent,
+            consequent,
+            weight: 1.0,
+            connective: Connective::And,
+        }
     }
 
     /// An OR rule of weight 1.
     pub fn or(antecedent: Vec<i32>, consequent: Vec<i32>) -> Self {
-        Self { antecedent, consequent, weight: 1.0, connective: Connective::Or }
+        Self {
+            antecedent,
+            consequent,
+            weight: 1.0,
+            connective: Connective::Or,
+        }
     }
 }
 
@@ -283,7 +300,10 @@ impl Fis {
     }
 
     fn invalid(&self, reason: String) -> FuzzyError {
-        FuzzyError::InvalidSystem { system: self.name.clone(), reason }
+        FuzzyError::InvalidSystem {
+            system: self.name.clone(),
+            reason,
+        }
     }
 
     /// Checks everything `fis.c` checks when it loads a system, plus what
@@ -301,7 +321,10 @@ impl Fis {
             return Err(self.invalid("it has no output variable".into()));
         }
         let mamdani = self.kind == FisKind::Mamdani;
-        let mamdani_defuzz = !matches!(self.defuzz_method, DefuzzMethod::Wtaver | DefuzzMethod::Wtsum);
+        let mamdani_defuzz = !matches!(
+            self.defuzz_method,
+            DefuzzMethod::Wtaver | DefuzzMethod::Wtsum
+        );
         if mamdani != mamdani_defuzz {
             return Err(self.invalid(format!(
                 "defuzzification '{}' does not apply to a {} system (Mamdani: centroid, bisector, mom, lom, som; Sugeno: wtaver, wtsum)",
@@ -313,17 +336,32 @@ impl Fis {
             check_range(self, "input", i, &var.name, var.range)?;
             for (j, mf) in var.mfs.iter().enumerate() {
                 mf.mf.check().map_err(|e| {
-                    self.invalid(format!("input {} ('{}') MF{} ('{}'): {e}", i + 1, var.name, j + 1, mf.name))
+                    self.invalid(format!(
+                        "input {} ('{}') MF{} ('{}'): {e}",
+                        i + 1,
+                        var.name,
+                        j + 1,
+                        mf.name
+                    ))
                 })?;
             }
         }
         for (i, var) in self.outputs.iter().enumerate() {
             check_range(self, "output", i, &var.name, var.range)?;
             for (j, mf) in var.mfs.iter().enumerate() {
-                let at = || format!("output {} ('{}') MF{} ('{}')", i + 1, var.name, j + 1, mf.name);
+                let at = || {
+                    format!(
+                        "output {} ('{}') MF{} ('{}')",
+                        i + 1,
+                        var.name,
+                        j + 1,
+                        mf.name
+                    )
+                };
                 match (&mf.mf, mamdani) {
                     (OutputMf::Set(set), true) => {
-                        set.check().map_err(|e| self.invalid(format!("{}: {e}", at())))?;
+                        set.check()
+                            .map_err(|e| self.invalid(format!("{}: {e}", at())))?;
                     }
                     (OutputMf::Constant(c), false) => {
                         if c.is_nan() {
@@ -344,10 +382,16 @@ impl Fis {
                         }
                     }
                     (OutputMf::Set(_), false) => {
-                        return Err(self.invalid(format!("{}: a Sugeno output needs a constant or linear MF", at())));
+                        return Err(self.invalid(format!(
+                            "{}: a Sugeno output needs a constant or linear MF",
+                            at()
+                        )));
                     }
                     (_, true) => {
-                        return Err(self.invalid(format!("{}: a Mamdani output needs a fuzzy set, not constant/linear", at())));
+                        return Err(self.invalid(format!(
+                            "{}: a Mamdani output needs a fuzzy set, not constant/linear",
+                            at()
+                        )));
                     }
                 }
             }
@@ -395,10 +439,15 @@ impl Fis {
                 }
             }
             if rule.antecedent.iter().all(|&i| i == 0) {
-                return Err(self.invalid(format!("rule {rn} has no premise part (all antecedents are 0)")));
+                return Err(self.invalid(format!(
+                    "rule {rn} has no premise part (all antecedents are 0)"
+                )));
             }
             if !(rule.weight.is_finite() && rule.weight >= 0.0) {
-                return Err(self.invalid(format!("rule {rn} has weight {}; use a finite weight >= 0", rule.weight)));
+                return Err(self.invalid(format!(
+                    "rule {rn} has weight {}; use a finite weight >= 0",
+                    rule.weight
+                )));
             }
         }
         Ok(())
@@ -424,15 +473,28 @@ impl Fis {
     }
 
     /// As [`evaluate`](Self::evaluate), with explicit options.
-    pub fn evaluate_with(&self, inputs: &[f64], options: EvalOptions) -> Result<Evaluation, FuzzyError> {
+    pub fn evaluate_with(
+        &self,
+        inputs: &[f64],
+        options: EvalOptions,
+    ) -> Result<Evaluation, FuzzyError> {
         let mut evaluator = Evaluator::with_options(self, options)?;
         let mut outputs = vec![0.0; self.outputs.len()];
         let report = evaluator.try_eval(self, inputs, &mut outputs)?;
-        Ok(Evaluation { outputs, fired: report.any_rule_fired })
+        Ok(Evaluation {
+            outputs,
+            fired: report.any_rule_fired,
+        })
     }
 }
 
-fn check_range(fis: &Fis, what: &str, i: usize, name: &str, range: [f64; 2]) -> Result<(), FuzzyError> {
+fn check_range(
+    fis: &Fis,
+    what: &str,
+    i: usize,
+    name: &str,
+    range: [f64; 2],
+) -> Result<(), FuzzyError> {
     if !(range[0].is_finite() && range[1].is_finite() && range[0] <= range[1]) {
         return Err(fis.invalid(format!(
             "{what} {} ('{name}') has range [{} {}]; a range needs finite bounds with lo <= hi",

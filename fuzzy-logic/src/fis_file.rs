@@ -46,8 +46,8 @@
 //! [`FisParseError`] with the 1-based line number.
 
 use crate::fis::{
-    AggMethod, AndMethod, Connective, DefuzzMethod, Fis, FisKind, FuzzyVariable, ImpMethod, NamedMf, OrMethod,
-    OutputMf, Rule,
+    AggMethod, AndMethod, Connective, DefuzzMethod, Fis, FisKind, FuzzyVariable, ImpMethod,
+    NamedMf, OrMethod, OutputMf, Rule,
 };
 use crate::membership::MembershipFunction;
 use std::fmt::{self, Write as _};
@@ -65,14 +65,26 @@ pub struct FisParseError {
 
 impl fmt::Display for FisParseError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "line {}: expected {}, found {}", self.line, self.expected, self.found)
+        write!(
+            f,
+            "line {}: expected {}, found {}",
+            self.line, self.expected, self.found
+        )
     }
 }
 
 impl std::error::Error for FisParseError {}
 
-fn err<T>(line: usize, expected: impl Into<String>, found: impl Into<String>) -> Result<T, FisParseError> {
-    Err(FisParseError { line, expected: expected.into(), found: found.into() })
+fn err<T>(
+    line: usize,
+    expected: impl Into<String>,
+    found: impl Into<String>,
+) -> Result<T, FisParseError> {
+    Err(FisParseError {
+        line,
+        expected: expected.into(),
+        found: found.into(),
+    })
 }
 
 /// Shortens a line for an error message (at most 60 characters, quoted).
@@ -104,8 +116,16 @@ impl<'a> Lines<'a> {
             lines.push((i + 1, line));
         }
         // A trailing newline does not start a new line for error messages.
-        let end_line = if text.is_empty() || text.ends_with('\n') { count } else { count + 1 };
-        Self { lines, next: 0, end_line }
+        let end_line = if text.is_empty() || text.ends_with('\n') {
+            count
+        } else {
+            count + 1
+        };
+        Self {
+            lines,
+            next: 0,
+            end_line,
+        }
     }
 
     fn peek(&self) -> Option<(usize, &'a str)> {
@@ -132,7 +152,11 @@ fn key_value(line: &str) -> Option<(&str, &str)> {
 /// The text between single quotes: `'abc'` -> `abc`.
 fn quoted(value: &str) -> Option<&str> {
     let inner = value.strip_prefix('\'')?.strip_suffix('\'')?;
-    if inner.contains('\'') { None } else { Some(inner) }
+    if inner.contains('\'') {
+        None
+    } else {
+        Some(inner)
+    }
 }
 
 fn parse_number(text: &str) -> Option<f64> {
@@ -156,7 +180,11 @@ fn number_list(value: &str) -> Option<Vec<f64>> {
 fn parse_count(line: usize, value: &str, what: &str) -> Result<usize, FisParseError> {
     match value.trim().parse::<usize>() {
         Ok(n) => Ok(n),
-        Err(_) => err(line, format!("a non-negative integer for {what}"), shown(value)),
+        Err(_) => err(
+            line,
+            format!("a non-negative integer for {what}"),
+            shown(value),
+        ),
     }
 }
 
@@ -181,7 +209,16 @@ fn method<T>(
     lookup: fn(&str) -> Option<T>,
     names: &[&str],
 ) -> Result<T, FisParseError> {
-    let expected = || format!("{key}= one of {}", names.iter().map(|n| format!("'{n}'")).collect::<Vec<_>>().join(", "));
+    let expected = || {
+        format!(
+            "{key}= one of {}",
+            names
+                .iter()
+                .map(|n| format!("'{n}'"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    };
     let Some(name) = quoted(value) else {
         return err(line, expected(), shown(value));
     };
@@ -231,23 +268,49 @@ fn parse_system(lines: &mut Lines<'_>) -> Result<(SystemSection, usize), FisPars
             "NumOutputs" => sys.outputs = Some(parse_count(n, value, "NumOutputs")?),
             "NumRules" => sys.rules = Some(parse_count(n, value, "NumRules")?),
             "AndMethod" => {
-                sys.and_method =
-                    Some(method(n, key, value, AndMethod::from_matlab_name, AndMethod::all_matlab_names())?);
+                sys.and_method = Some(method(
+                    n,
+                    key,
+                    value,
+                    AndMethod::from_matlab_name,
+                    AndMethod::all_matlab_names(),
+                )?);
             }
             "OrMethod" => {
-                sys.or_method = Some(method(n, key, value, OrMethod::from_matlab_name, OrMethod::all_matlab_names())?);
+                sys.or_method = Some(method(
+                    n,
+                    key,
+                    value,
+                    OrMethod::from_matlab_name,
+                    OrMethod::all_matlab_names(),
+                )?);
             }
             "ImpMethod" => {
-                sys.imp_method =
-                    Some(method(n, key, value, ImpMethod::from_matlab_name, ImpMethod::all_matlab_names())?);
+                sys.imp_method = Some(method(
+                    n,
+                    key,
+                    value,
+                    ImpMethod::from_matlab_name,
+                    ImpMethod::all_matlab_names(),
+                )?);
             }
             "AggMethod" => {
-                sys.agg_method =
-                    Some(method(n, key, value, AggMethod::from_matlab_name, AggMethod::all_matlab_names())?);
+                sys.agg_method = Some(method(
+                    n,
+                    key,
+                    value,
+                    AggMethod::from_matlab_name,
+                    AggMethod::all_matlab_names(),
+                )?);
             }
             "DefuzzMethod" => {
-                sys.defuzz_method =
-                    Some(method(n, key, value, DefuzzMethod::from_matlab_name, DefuzzMethod::all_matlab_names())?);
+                sys.defuzz_method = Some(method(
+                    n,
+                    key,
+                    value,
+                    DefuzzMethod::from_matlab_name,
+                    DefuzzMethod::all_matlab_names(),
+                )?);
             }
             _ => {
                 return err(
@@ -299,17 +362,28 @@ fn parse_mf_line<'a>(n: usize, line: &'a str, k: usize) -> Result<MfLine<'a>, Fi
         return err(n, expected, shown(line));
     };
     let Some(params) = number_list(rest) else {
-        return err(n, "a parameter list [p1 p2 ...] of numbers", shown(rest.trim()));
+        return err(
+            n,
+            "a parameter list [p1 p2 ...] of numbers",
+            shown(rest.trim()),
+        );
     };
-    Ok(MfLine { label, type_name, params })
+    Ok(MfLine {
+        label,
+        type_name,
+        params,
+    })
 }
+
+/// A variable section as read: name, range, and MF lines with their numbers.
+type RawVariable<'a> = (String, [f64; 2], Vec<(usize, MfLine<'a>)>);
 
 /// Header, Name, Range, NumMFs and MF lines of `[Input k]` / `[Output k]`.
 /// Returns the variable with raw MF lines and their line numbers.
 fn parse_variable<'a>(
     lines: &mut Lines<'a>,
     section: &str,
-) -> Result<(String, [f64; 2], Vec<(usize, MfLine<'a>)>), FisParseError> {
+) -> Result<RawVariable<'a>, FisParseError> {
     let header = format!("[{section}]");
     let (n, line) = lines.take(&header)?;
     if line != header {
@@ -323,7 +397,11 @@ fn parse_variable<'a>(
         let (n, line) = lines.take(&format!("Name, Range and NumMFs of {header}"))?;
         header_line = n;
         let Some((key, value)) = key_value(line) else {
-            return err(n, format!("Name=, Range= or NumMFs= in {header}"), shown(line));
+            return err(
+                n,
+                format!("Name=, Range= or NumMFs= in {header}"),
+                shown(line),
+            );
         };
         match key {
             "Name" if name.is_none() => match quoted(value) {
@@ -335,14 +413,28 @@ fn parse_variable<'a>(
                 _ => return err(n, "Range=[lo hi] (two numbers)", shown(value)),
             },
             "NumMFs" if count.is_none() => count = Some(parse_count(n, value, "NumMFs")?),
-            _ => return err(n, format!("Name=, Range= or NumMFs= (once each) in {header}"), shown(line)),
+            _ => {
+                return err(
+                    n,
+                    format!("Name=, Range= or NumMFs= (once each) in {header}"),
+                    shown(line),
+                );
+            }
         }
     }
     let (Some(name), Some(range), Some(count)) = (name, range, count) else {
-        return err(header_line, "Name, Range and NumMFs", "an incomplete section");
+        return err(
+            header_line,
+            "Name, Range and NumMFs",
+            "an incomplete section",
+        );
     };
     if !(range[0].is_finite() && range[1].is_finite() && range[0] <= range[1]) {
-        return err(header_line, "a range [lo hi] with finite lo <= hi", format!("[{} {}]", range[0], range[1]));
+        return err(
+            header_line,
+            "a range [lo hi] with finite lo <= hi",
+            format!("[{} {}]", range[0], range[1]),
+        );
     }
     let mut mfs = Vec::new();
     for k in 1..=count {
@@ -373,27 +465,45 @@ fn input_mf(n: usize, mf: &MfLine<'_>) -> Result<MembershipFunction, FisParseErr
     Ok(function)
 }
 
-fn output_mf(n: usize, mf: &MfLine<'_>, kind: FisKind, input_count: usize) -> Result<OutputMf, FisParseError> {
+fn output_mf(
+    n: usize,
+    mf: &MfLine<'_>,
+    kind: FisKind,
+    input_count: usize,
+) -> Result<OutputMf, FisParseError> {
     match (kind, mf.type_name) {
         (FisKind::Sugeno, "constant") => match mf.params.as_slice() {
             [c] if !c.is_nan() => Ok(OutputMf::Constant(*c)),
-            _ => err(n, "one number for a constant output", format!("{:?}", mf.params)),
+            _ => err(
+                n,
+                "one number for a constant output",
+                format!("{:?}", mf.params),
+            ),
         },
         (FisKind::Sugeno, "linear") => {
             if mf.params.len() != input_count + 1 || mf.params.iter().any(|p| p.is_nan()) {
                 err(
                     n,
-                    format!("{} numbers for a linear output (one per input plus the constant)", input_count + 1),
+                    format!(
+                        "{} numbers for a linear output (one per input plus the constant)",
+                        input_count + 1
+                    ),
                     format!("{:?}", mf.params),
                 )
             } else {
                 Ok(OutputMf::Linear(mf.params.clone()))
             }
         }
-        (FisKind::Sugeno, other) => err(n, "'constant' or 'linear' for a Sugeno output", shown(other)),
-        (FisKind::Mamdani, "constant" | "linear") => {
-            err(n, "a fuzzy set type for a Mamdani output", shown(mf.type_name))
-        }
+        (FisKind::Sugeno, other) => err(
+            n,
+            "'constant' or 'linear' for a Sugeno output",
+            shown(other),
+        ),
+        (FisKind::Mamdani, "constant" | "linear") => err(
+            n,
+            "a fuzzy set type for a Mamdani output",
+            shown(mf.type_name),
+        ),
         (FisKind::Mamdani, _) => input_mf(n, mf).map(OutputMf::Set),
     }
 }
@@ -425,13 +535,25 @@ fn parse_rule(n: usize, line: &str, fis: &Fis) -> Result<Rule, FisParseError> {
         return err(n, expected, shown(line));
     };
     if antecedent.len() != ni {
-        return err(n, format!("{ni} antecedent index(es)"), format!("{}", antecedent.len()));
+        return err(
+            n,
+            format!("{ni} antecedent index(es)"),
+            format!("{}", antecedent.len()),
+        );
     }
     if consequent.len() != no {
-        return err(n, format!("{no} consequent index(es)"), format!("{}", consequent.len()));
+        return err(
+            n,
+            format!("{no} consequent index(es)"),
+            format!("{}", consequent.len()),
+        );
     }
     let Some(weight) = parse_number(weight).filter(|w| w.is_finite() && *w >= 0.0) else {
-        return err(n, "a finite rule weight >= 0 in parentheses", shown(weight.trim()));
+        return err(
+            n,
+            "a finite rule weight >= 0 in parentheses",
+            shown(weight.trim()),
+        );
     };
     let connective = match connective.trim() {
         "1" => Connective::And,
@@ -440,21 +562,42 @@ fn parse_rule(n: usize, line: &str, fis: &Fis) -> Result<Rule, FisParseError> {
     };
     for (j, (&idx, var)) in antecedent.iter().zip(&fis.inputs).enumerate() {
         if idx.unsigned_abs() as usize > var.mfs.len() {
-            return err(n, format!("an MF index of input {} within +-{}", j + 1, var.mfs.len()), idx.to_string());
+            return err(
+                n,
+                format!("an MF index of input {} within +-{}", j + 1, var.mfs.len()),
+                idx.to_string(),
+            );
         }
     }
     for (j, (&idx, var)) in consequent.iter().zip(&fis.outputs).enumerate() {
         if idx.unsigned_abs() as usize > var.mfs.len() {
-            return err(n, format!("an MF index of output {} within +-{}", j + 1, var.mfs.len()), idx.to_string());
+            return err(
+                n,
+                format!("an MF index of output {} within +-{}", j + 1, var.mfs.len()),
+                idx.to_string(),
+            );
         }
         if fis.kind == FisKind::Sugeno && idx < 0 {
-            return err(n, "a non-negative consequent (Sugeno systems allow no NOT)", idx.to_string());
+            return err(
+                n,
+                "a non-negative consequent (Sugeno systems allow no NOT)",
+                idx.to_string(),
+            );
         }
     }
     if antecedent.iter().all(|&i| i == 0) {
-        return err(n, "at least one non-zero antecedent (a premise)", shown(ante.trim()));
+        return err(
+            n,
+            "at least one non-zero antecedent (a premise)",
+            shown(ante.trim()),
+        );
     }
-    Ok(Rule { antecedent, consequent, weight, connective })
+    Ok(Rule {
+        antecedent,
+        consequent,
+        weight,
+        connective,
+    })
 }
 
 /// Reads a MATLAB `.fis` text. Never panics.
@@ -483,16 +626,26 @@ pub fn parse_fis(text: &str) -> Result<Fis, FisParseError> {
         outputs: Vec::new(),
         rules: Vec::new(),
     };
-    let sugeno_defuzz = matches!(fis.defuzz_method, DefuzzMethod::Wtaver | DefuzzMethod::Wtsum);
+    let sugeno_defuzz = matches!(
+        fis.defuzz_method,
+        DefuzzMethod::Wtaver | DefuzzMethod::Wtsum
+    );
     if sugeno_defuzz != (kind == FisKind::Sugeno) {
         return err(
             end,
-            format!("a defuzzification method for a {} system", kind.matlab_name()),
+            format!(
+                "a defuzzification method for a {} system",
+                kind.matlab_name()
+            ),
             format!("'{}'", fis.defuzz_method.matlab_name()),
         );
     }
     if input_count == 0 || output_count == 0 {
-        return err(end, "NumInputs >= 1 and NumOutputs >= 1", format!("{input_count} and {output_count}"));
+        return err(
+            end,
+            "NumInputs >= 1 and NumOutputs >= 1",
+            format!("{input_count} and {output_count}"),
+        );
     }
     for i in 1..=input_count {
         let (name, range, mf_lines) = parse_variable(&mut lines, &format!("Input{i}"))?;
@@ -506,7 +659,10 @@ pub fn parse_fis(text: &str) -> Result<Fis, FisParseError> {
         let (name, range, mf_lines) = parse_variable(&mut lines, &format!("Output{i}"))?;
         let mut var = FuzzyVariable::new(name, range);
         for (n, mf) in &mf_lines {
-            var.mfs.push(NamedMf::new(mf.label, output_mf(*n, mf, kind, input_count)?));
+            var.mfs.push(NamedMf::new(
+                mf.label,
+                output_mf(*n, mf, kind, input_count)?,
+            ));
         }
         fis.outputs.push(var);
     }
@@ -520,7 +676,11 @@ pub fn parse_fis(text: &str) -> Result<Fis, FisParseError> {
         fis.rules.push(rule);
     }
     if let Some((n, line)) = lines.peek() {
-        return err(n, format!("end of file after {rule_count} rule(s) (NumRules)"), shown(line));
+        return err(
+            n,
+            format!("end of file after {rule_count} rule(s) (NumRules)"),
+            shown(line),
+        );
     }
     if let Err(e) = fis.validate() {
         return err(lines.end_line, "a valid fuzzy system", e.to_string());
@@ -545,7 +705,11 @@ fn format_g(x: f64, precision: usize) -> String {
     let (mantissa, exponent) = sci.split_once('e').unwrap_or((sci.as_str(), "0"));
     let exponent: i32 = exponent.parse().unwrap_or(0);
     let trim = |s: &str| -> String {
-        if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s.to_string() }
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s.to_string()
+        }
     };
     if exponent < -4 || exponent >= p as i32 {
         let sign = if exponent < 0 { '-' } else { '+' };
@@ -574,10 +738,19 @@ fn number_vector(values: &[f64]) -> String {
 }
 
 fn int_vector(values: &[i32]) -> String {
-    values.iter().map(i32::to_string).collect::<Vec<_>>().join(" ")
+    values
+        .iter()
+        .map(i32::to_string)
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
-fn write_variable<M>(out: &mut String, section: &str, var: &FuzzyVariable<M>, mf_text: impl Fn(&M) -> (String, String)) {
+fn write_variable<M>(
+    out: &mut String,
+    section: &str,
+    var: &FuzzyVariable<M>,
+    mf_text: impl Fn(&M) -> (String, String),
+) {
     let _ = writeln!(out, "\n[{section}]");
     let _ = writeln!(out, "Name='{}'", var.name);
     let _ = writeln!(out, "Range={}", number_vector(&var.range));

@@ -36,12 +36,14 @@ pub mod fis;
 pub mod fis_file;
 pub mod membership;
 
-pub use approximator::{BasisFunctions, BasisSet, adaptive_rate, book_gaussian_sets_9_3, switching_sets_9_5};
+pub use approximator::{
+    BasisFunctions, BasisSet, adaptive_rate, book_gaussian_sets_9_3, switching_sets_9_5,
+};
 pub use error::FuzzyError;
 pub use evaluator::{DEFAULT_GRID_POINTS, EvalOptions, EvalReport, Evaluator, defuzzify};
 pub use fis::{
-    AggMethod, AndMethod, Connective, DefuzzMethod, Evaluation, Fis, FisKind, FuzzyVariable, ImpMethod, NamedMf,
-    OrMethod, OutputMf, OutputVariable, Rule,
+    AggMethod, AndMethod, Connective, DefuzzMethod, Evaluation, Fis, FisKind, FuzzyVariable,
+    ImpMethod, NamedMf, OrMethod, OutputMf, OutputVariable, Rule,
 };
 pub use fis_file::{FisParseError, parse_fis, write_fis};
 pub use membership::MembershipFunction;

@@ -307,17 +307,53 @@ impl MembershipFunction {
             return None;
         }
         Some(match type_name {
-            "trimf" => Self::Trimf { a: p[0], b: p[1], c: p[2] },
-            "trapmf" => Self::Trapmf { a: p[0], b: p[1], c: p[2], d: p[3] },
-            "gaussmf" => Self::Gaussmf { sigma: p[0], c: p[1] },
-            "gauss2mf" => Self::Gauss2mf { sig1: p[0], c1: p[1], sig2: p[2], c2: p[3] },
-            "gbellmf" => Self::Gbellmf { a: p[0], b: p[1], c: p[2] },
+            "trimf" => Self::Trimf {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+            },
+            "trapmf" => Self::Trapmf {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+                d: p[3],
+            },
+            "gaussmf" => Self::Gaussmf {
+                sigma: p[0],
+                c: p[1],
+            },
+            "gauss2mf" => Self::Gauss2mf {
+                sig1: p[0],
+                c1: p[1],
+                sig2: p[2],
+                c2: p[3],
+            },
+            "gbellmf" => Self::Gbellmf {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+            },
             "sigmf" => Self::Sigmf { a: p[0], c: p[1] },
-            "dsigmf" => Self::Dsigmf { a1: p[0], c1: p[1], a2: p[2], c2: p[3] },
-            "psigmf" => Self::Psigmf { a1: p[0], c1: p[1], a2: p[2], c2: p[3] },
+            "dsigmf" => Self::Dsigmf {
+                a1: p[0],
+                c1: p[1],
+                a2: p[2],
+                c2: p[3],
+            },
+            "psigmf" => Self::Psigmf {
+                a1: p[0],
+                c1: p[1],
+                a2: p[2],
+                c2: p[3],
+            },
             "zmf" => Self::Zmf { a: p[0], b: p[1] },
             "smf" => Self::Smf { a: p[0], b: p[1] },
-            "pimf" => Self::Pimf { a: p[0], b: p[1], c: p[2], d: p[3] },
+            "pimf" => Self::Pimf {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+                d: p[3],
+            },
             _ => return None,
         })
     }
@@ -336,34 +372,18 @@ impl MembershipFunction {
         if params.iter().any(|p| p.is_nan()) {
             return Err(bad("a parameter is NaN"));
         }
-        match *self {
-            Self::Trimf { a, b, c } => {
-                if a > b || b > c {
-                    return Err(bad("trimf needs a <= b <= c"));
-                }
+        let reason = match *self {
+            Self::Trimf { a, b, c } if a > b || b > c => "trimf needs a <= b <= c",
+            Self::Trapmf { a, b, c, d } if a > b || b > c || c > d => {
+                "trapmf needs a <= b <= c <= d"
             }
-            Self::Trapmf { a, b, c, d } => {
-                if a > b || b > c || c > d {
-                    return Err(bad("trapmf needs a <= b <= c <= d"));
-                }
+            Self::Gaussmf { sigma: 0.0, .. } => "gaussmf needs sigma != 0",
+            Self::Gauss2mf { sig1, sig2, .. } if sig1 == 0.0 || sig2 == 0.0 => {
+                "gauss2mf needs sig1 != 0 and sig2 != 0"
             }
-            Self::Gaussmf { sigma, .. } => {
-                if sigma == 0.0 {
-                    return Err(bad("gaussmf needs sigma != 0"));
-                }
-            }
-            Self::Gauss2mf { sig1, sig2, .. } => {
-                if sig1 == 0.0 || sig2 == 0.0 {
-                    return Err(bad("gauss2mf needs sig1 != 0 and sig2 != 0"));
-                }
-            }
-            Self::Gbellmf { a, .. } => {
-                if a == 0.0 {
-                    return Err(bad("gbellmf needs a != 0"));
-                }
-            }
-            _ => {}
-        }
-        Ok(())
+            Self::Gbellmf { a: 0.0, .. } => "gbellmf needs a != 0",
+            _ => return Ok(()),
+        };
+        Err(bad(reason))
     }
 }

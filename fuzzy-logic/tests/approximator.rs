@@ -1,7 +1,9 @@
 //! Fuzzy basis functions of 9.3, 9.4 and 9.5 (SPEC 3.3, 4.3, 5.3), checked
 //! against the book's formulas written out here independently.
 
-use fuzzy_logic::{BasisFunctions, BasisSet, FuzzyError, adaptive_rate, book_gaussian_sets_9_3, switching_sets_9_5};
+use fuzzy_logic::{
+    BasisFunctions, BasisSet, FuzzyError, adaptive_rate, book_gaussian_sets_9_3, switching_sets_9_5,
+};
 use std::f64::consts::PI;
 
 /// The book's `exp(-((x + pi/6 - (l-1) pi/12) / (pi/24))^2)`, l = 1..5.
@@ -21,14 +23,21 @@ fn sets_9_3_match_the_book_formula() {
         assert!((set.eval(c + PI / 24.0) - (-1.0_f64).exp()).abs() < 1e-15);
         for k in -20..=20 {
             let x = f64::from(k) * 0.05;
-            assert!((set.eval(x) - book_mu(x, l + 1)).abs() < 1e-14, "l = {}, x = {x}", l + 1);
+            assert!(
+                (set.eval(x) - book_mu(x, l + 1)).abs() < 1e-14,
+                "l = {}, x = {x}",
+                l + 1
+            );
         }
     }
 }
 
 #[test]
 fn basis_9_3_is_the_normalised_product_with_book_indexing() {
-    let basis = BasisFunctions::new(vec![book_gaussian_sets_9_3(), book_gaussian_sets_9_3()], 0.0);
+    let basis = BasisFunctions::new(
+        vec![book_gaussian_sets_9_3(), book_gaussian_sets_9_3()],
+        0.0,
+    );
     assert_eq!(basis.len(), 25);
     let (e, de) = (0.03, -0.1);
     let mut xi = [0.0; 25];
@@ -45,7 +54,12 @@ fn basis_9_3_is_the_normalised_product_with_book_indexing() {
     }
     assert!((denominator - fsd).abs() < 1e-12 * fsd);
     for k in 0..25 {
-        assert!((xi[k] - expected[k] / fsd).abs() < 1e-13, "k = {k}: {} vs {}", xi[k], expected[k] / fsd);
+        assert!(
+            (xi[k] - expected[k] / fsd).abs() < 1e-13,
+            "k = {k}: {} vs {}",
+            xi[k],
+            expected[k] / fsd
+        );
     }
     assert!((xi.iter().sum::<f64>() - 1.0).abs() < 1e-14);
 }
@@ -85,7 +99,10 @@ fn sets_9_5_as_printed_and_fixed() {
     let mut phi = [0.0; 3];
     basis.eval(&[0.0], &mut phi);
     assert!(phi[0] < 1e-6);
-    assert!((phi[1] - 0.5).abs() < 1e-3 && (phi[2] - 0.5).abs() < 1e-3, "{phi:?}");
+    assert!(
+        (phi[1] - 0.5).abs() < 1e-3 && (phi[2] - 0.5).abs() < 1e-3,
+        "{phi:?}"
+    );
 }
 
 #[test]
@@ -101,16 +118,28 @@ fn adaptive_rate_is_gain_times_s_times_xi() {
 
 #[test]
 fn wrong_lengths_are_reported_not_panicking() {
-    let basis = BasisFunctions::new(vec![book_gaussian_sets_9_3(), book_gaussian_sets_9_3()], 0.0);
+    let basis = BasisFunctions::new(
+        vec![book_gaussian_sets_9_3(), book_gaussian_sets_9_3()],
+        0.0,
+    );
     let mut xi = [0.0; 24];
-    assert!(matches!(basis.try_eval(&[0.0, 0.0], &mut xi), Err(FuzzyError::BasisSizeMismatch { .. })));
+    assert!(matches!(
+        basis.try_eval(&[0.0, 0.0], &mut xi),
+        Err(FuzzyError::BasisSizeMismatch { .. })
+    ));
     assert!(basis.eval(&[0.0], &mut xi).is_nan());
     assert!(xi.iter().all(|x| x.is_nan()));
 }
 
 #[test]
 fn zero_denominator_gives_zeros() {
-    let basis = BasisFunctions::new(vec![vec![BasisSet::BookGaussian { center: 0.0, width: 0.01 }]], 0.0);
+    let basis = BasisFunctions::new(
+        vec![vec![BasisSet::BookGaussian {
+            center: 0.0,
+            width: 0.01,
+        }]],
+        0.0,
+    );
     let mut xi = [1.0];
     assert_eq!(basis.eval(&[100.0], &mut xi), 0.0);
     assert_eq!(xi, [0.0]);
@@ -121,8 +150,12 @@ fn large_bases_use_the_recomputing_path_with_the_same_result() {
     // 2 inputs x 33 sets = 66 membership values, more than the 64 kept on
     // the stack, so eval recomputes them per rule; the indexing must stay
     // "first input slowest".
-    let sets: Vec<BasisSet> =
-        (0..33).map(|l| BasisSet::BookGaussian { center: f64::from(l) * 0.0625 - 1.0, width: 0.2 }).collect();
+    let sets: Vec<BasisSet> = (0..33)
+        .map(|l| BasisSet::BookGaussian {
+            center: f64::from(l) * 0.0625 - 1.0,
+            width: 0.2,
+        })
+        .collect();
     let basis = BasisFunctions::new(vec![sets.clone(), sets.clone()], 0.0);
     assert_eq!(basis.len(), 33 * 33);
     let (x1, x2) = (0.1, -0.3);

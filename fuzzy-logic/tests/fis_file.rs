@@ -2,8 +2,9 @@
 //! and no panic on any input.
 
 use fuzzy_logic::{
-    AggMethod, AndMethod, Connective, DefuzzMethod, Fis, FisKind, FuzzyVariable, ImpMethod, MembershipFunction as M,
-    OrMethod, OutputMf, Rule, fis_file::format_number, parse_fis, write_fis,
+    AggMethod, AndMethod, Connective, DefuzzMethod, Fis, FisKind, FuzzyVariable, ImpMethod,
+    MembershipFunction as M, OrMethod, OutputMf, Rule, fis_file::format_number, parse_fis,
+    write_fis,
 };
 use proptest::prelude::*;
 
@@ -65,11 +66,26 @@ fn matlab_files_round_trip_exactly() {
 fn sugeno_file_contents() {
     let fis = parse_fis(SUGENO).unwrap();
     assert_eq!(fis.kind, FisKind::Sugeno);
-    assert_eq!(fis.inputs[0].mfs[1].mf, M::Gaussmf { sigma: 1.5, c: 0.333_333_333_333_333 });
+    assert_eq!(
+        fis.inputs[0].mfs[1].mf,
+        M::Gaussmf {
+            sigma: 1.5,
+            c: 0.333_333_333_333_333
+        }
+    );
     assert_eq!(fis.outputs[0].mfs[0].mf, OutputMf::Constant(5.0));
-    assert_eq!(fis.outputs[0].mfs[1].mf, OutputMf::Linear(vec![1.0, -2.5, 1e-5]));
+    assert_eq!(
+        fis.outputs[0].mfs[1].mf,
+        OutputMf::Linear(vec![1.0, -2.5, 1e-5])
+    );
     assert_eq!(fis.rules[0], Rule::and(vec![1, -2], vec![1]));
-    assert_eq!(fis.rules[1], Rule { weight: 0.5, ..Rule::or(vec![0, 2], vec![2]) });
+    assert_eq!(
+        fis.rules[1],
+        Rule {
+            weight: 0.5,
+            ..Rule::or(vec![0, 2], vec![2])
+        }
+    );
     assert_eq!(fis.rules[2].consequent, vec![0]);
 }
 
@@ -87,7 +103,10 @@ MF2='Z':'trapmf',[0 0.1 0.2 0.3]\r\nMF3='P':'trapmf',[0 0.5 1 1]\r\n[Rules]\r\n1
 fn error_of(text: &str) -> (usize, String) {
     let e = parse_fis(text).unwrap_err();
     let shown = e.to_string();
-    assert!(shown.starts_with(&format!("line {}: expected ", e.line)), "{shown}");
+    assert!(
+        shown.starts_with(&format!("line {}: expected ", e.line)),
+        "{shown}"
+    );
     assert!(shown.contains(", found "), "{shown}");
     (e.line, shown)
 }
@@ -95,7 +114,10 @@ fn error_of(text: &str) -> (usize, String) {
 #[test]
 fn errors_point_at_the_line() {
     // Unknown MF type on line 18.
-    let bad_type = FSMC.replace("'N':'trapmf',[-1 -1 -0.12 0]", "'N':'trapezoid',[-1 -1 -0.12 0]");
+    let bad_type = FSMC.replace(
+        "'N':'trapmf',[-1 -1 -0.12 0]",
+        "'N':'trapezoid',[-1 -1 -0.12 0]",
+    );
     assert_eq!(error_of(&bad_type).0, 18);
     // Wrong parameter count on line 19.
     let bad_count = FSMC.replace("'trimf',[-0.12 0 0.12]", "'trimf',[-0.12 0]");
@@ -145,7 +167,10 @@ fn numbers_are_written_like_mat2str() {
     assert_eq!(format_number(0.1 + 0.2), "0.30000000000000004");
     assert_eq!(format_number(f64::INFINITY), "Inf");
     assert_eq!(format_number(f64::NEG_INFINITY), "-Inf");
-    assert_eq!(format_number(std::f64::consts::PI / 24.0), "0.1308996938995747");
+    assert_eq!(
+        format_number(std::f64::consts::PI / 24.0),
+        "0.1308996938995747"
+    );
 }
 
 // ---------------------------------------------------------------- properties
@@ -164,7 +189,10 @@ fn label() -> impl Strategy<Value = String> {
 
 fn any_input_mf() -> impl Strategy<Value = M> {
     (0usize..11, prop::collection::vec(any_number(), 4)).prop_map(|(kind, mut p)| {
-        let name = ["trimf", "trapmf", "gaussmf", "gauss2mf", "gbellmf", "sigmf", "dsigmf", "psigmf", "zmf", "smf", "pimf"][kind];
+        let name = [
+            "trimf", "trapmf", "gaussmf", "gauss2mf", "gbellmf", "sigmf", "dsigmf", "psigmf",
+            "zmf", "smf", "pimf",
+        ][kind];
         let n = M::param_count(name).unwrap_or(2);
         p.truncate(n);
         if matches!(name, "trimf" | "trapmf") {
@@ -183,71 +211,116 @@ fn any_fis() -> impl Strategy<Value = Fis> {
     (
         any::<bool>(),
         label(),
-        prop::collection::vec((label(), any_number(), prop::collection::vec((label(), any_input_mf()), 1..4)), 1..4),
-        prop::collection::vec((label(), prop::collection::vec((label(), any_input_mf(), prop::collection::vec(any_number(), 4)), 1..4)), 1..3),
-        prop::collection::vec((prop::collection::vec(any::<i8>(), 4), prop::collection::vec(any::<i8>(), 3), 0.0..=1.0_f64, any::<bool>()), 0..6),
+        prop::collection::vec(
+            (
+                label(),
+                any_number(),
+                prop::collection::vec((label(), any_input_mf()), 1..4),
+            ),
+            1..4,
+        ),
+        prop::collection::vec(
+            (
+                label(),
+                prop::collection::vec(
+                    (
+                        label(),
+                        any_input_mf(),
+                        prop::collection::vec(any_number(), 4),
+                    ),
+                    1..4,
+                ),
+            ),
+            1..3,
+        ),
+        prop::collection::vec(
+            (
+                prop::collection::vec(any::<i8>(), 4),
+                prop::collection::vec(any::<i8>(), 3),
+                0.0..=1.0_f64,
+                any::<bool>(),
+            ),
+            0..6,
+        ),
         (0..2usize, 0..2usize, 0..2usize, 0..3usize, 0..5usize),
     )
-        .prop_map(|(sugeno, name, inputs, outputs, rules, (and, or, imp, agg, defuzz))| {
-            let mut fis = if sugeno { Fis::sugeno(name) } else { Fis::mamdani(name) };
-            fis.and_method = [AndMethod::Min, AndMethod::Prod][and];
-            fis.or_method = [OrMethod::Max, OrMethod::Probor][or];
-            fis.imp_method = [ImpMethod::Min, ImpMethod::Prod][imp];
-            fis.agg_method = [AggMethod::Max, AggMethod::Sum, AggMethod::Probor][agg];
-            fis.defuzz_method = if sugeno {
-                [DefuzzMethod::Wtaver, DefuzzMethod::Wtsum][defuzz % 2]
-            } else {
-                [DefuzzMethod::Centroid, DefuzzMethod::Bisector, DefuzzMethod::Mom, DefuzzMethod::Lom, DefuzzMethod::Som][defuzz]
-            };
-            for (vname, lo, mfs) in inputs {
-                let mut var = {
-                    let lo = lo.clamp(-1e300, 1e300);
-                    FuzzyVariable::new(vname, [lo, lo.abs() * 1.5 + 1.0])
+        .prop_map(
+            |(sugeno, name, inputs, outputs, rules, (and, or, imp, agg, defuzz))| {
+                let mut fis = if sugeno {
+                    Fis::sugeno(name)
+                } else {
+                    Fis::mamdani(name)
                 };
-                for (l, mf) in mfs {
-                    var = var.with_mf(l, mf);
-                }
-                fis.inputs.push(var);
-            }
-            let n_in = fis.inputs.len();
-            for (vname, mfs) in outputs {
-                let mut var = FuzzyVariable::new(vname, [-1.5, 2.25]);
-                for (k, (l, mf, coeffs)) in mfs.into_iter().enumerate() {
-                    let out = if !sugeno {
-                        OutputMf::Set(mf)
-                    } else if k % 2 == 0 {
-                        OutputMf::Constant(coeffs[0])
-                    } else {
-                        OutputMf::Linear((0..=n_in).map(|i| coeffs[i % 4]).collect())
+                fis.and_method = [AndMethod::Min, AndMethod::Prod][and];
+                fis.or_method = [OrMethod::Max, OrMethod::Probor][or];
+                fis.imp_method = [ImpMethod::Min, ImpMethod::Prod][imp];
+                fis.agg_method = [AggMethod::Max, AggMethod::Sum, AggMethod::Probor][agg];
+                fis.defuzz_method = if sugeno {
+                    [DefuzzMethod::Wtaver, DefuzzMethod::Wtsum][defuzz % 2]
+                } else {
+                    [
+                        DefuzzMethod::Centroid,
+                        DefuzzMethod::Bisector,
+                        DefuzzMethod::Mom,
+                        DefuzzMethod::Lom,
+                        DefuzzMethod::Som,
+                    ][defuzz]
+                };
+                for (vname, lo, mfs) in inputs {
+                    let mut var = {
+                        let lo = lo.clamp(-1e300, 1e300);
+                        FuzzyVariable::new(vname, [lo, lo.abs() * 1.5 + 1.0])
                     };
-                    var = var.with_mf(l, out);
+                    for (l, mf) in mfs {
+                        var = var.with_mf(l, mf);
+                    }
+                    fis.inputs.push(var);
                 }
-                fis.outputs.push(var);
-            }
-            for (ante, cons, weight, or) in rules {
-                let mut antecedent: Vec<i32> = fis
-                    .inputs
-                    .iter()
-                    .zip(&ante)
-                    .map(|(v, &a)| i32::from(a) % (v.mfs.len() as i32 + 1))
-                    .collect();
-                if antecedent.iter().all(|&a| a == 0) {
-                    antecedent[0] = 1;
+                let n_in = fis.inputs.len();
+                for (vname, mfs) in outputs {
+                    let mut var = FuzzyVariable::new(vname, [-1.5, 2.25]);
+                    for (k, (l, mf, coeffs)) in mfs.into_iter().enumerate() {
+                        let out = if !sugeno {
+                            OutputMf::Set(mf)
+                        } else if k % 2 == 0 {
+                            OutputMf::Constant(coeffs[0])
+                        } else {
+                            OutputMf::Linear((0..=n_in).map(|i| coeffs[i % 4]).collect())
+                        };
+                        var = var.with_mf(l, out);
+                    }
+                    fis.outputs.push(var);
                 }
-                let consequent: Vec<i32> = fis
-                    .outputs
-                    .iter()
-                    .zip(&cons)
-                    .map(|(v, &c)| {
-                        let c = i32::from(c) % (v.mfs.len() as i32 + 1);
-                        if sugeno { c.abs() } else { c }
-                    })
-                    .collect();
-                let connective = if or { Connective::Or } else { Connective::And };
-                fis.rules.push(Rule { antecedent, consequent, weight, connective });
-            }
-            fis
-        })
+                for (ante, cons, weight, or) in rules {
+                    let mut antecedent: Vec<i32> = fis
+                        .inputs
+                        .iter()
+                        .zip(&ante)
+                        .map(|(v, &a)| i32::from(a) % (v.mfs.len() as i32 + 1))
+                        .collect();
+                    if antecedent.iter().all(|&a| a == 0) {
+                        antecedent[0] = 1;
+                    }
+                    let consequent: Vec<i32> = fis
+                        .outputs
+                        .iter()
+                        .zip(&cons)
+                        .map(|(v, &c)| {
+                            let c = i32::from(c) % (v.mfs.len() as i32 + 1);
+                            if sugeno { c.abs() } else { c }
+                        })
+                        .collect();
+                    let connective = if or { Connective::Or } else { Connective::And };
+                    fis.rules.push(Rule {
+                        antecedent,
+                        consequent,
+                        weight,
+                        connective,
+                    });
+                }
+                fis
+            },
+        )
 }
 
 /// Random edits of a real file: delete, insert or replace a character,
@@ -267,14 +340,16 @@ fn mutated(base: &'static str) -> impl Strategy<Value = String> {
                 1 => chars.insert(i, c),
                 2 => chars[i] = c,
                 3 => {
-                    let pool = ['[', ']', '\'', ',', ':', '(', ')', '-', '0', '9', ' ', '\n', '=', 'e', '.'];
+                    let pool = [
+                        '[', ']', '\'', ',', ':', '(', ')', '-', '0', '9', ' ', '\n', '=', 'e', '.',
+                    ];
                     chars[i] = pool[at % pool.len()];
                 }
                 _ => {
                     let text: String = chars.iter().collect();
                     let mut lines: Vec<&str> = text.split('\n').collect();
                     let l = at % lines.len();
-                    if c as u32 % 2 == 0 {
+                    if (c as u32).is_multiple_of(2) {
                         lines.remove(l);
                     } else {
                         let dup = lines[l];

@@ -3,13 +3,16 @@
 //! fallback, errors, and properties (output in range, rule order).
 
 use fuzzy_logic::{
-    AggMethod, AndMethod, Connective, DefuzzMethod, EvalOptions, Evaluator, Fis, FuzzyError, FuzzyVariable, ImpMethod,
-    MembershipFunction as M, OrMethod, OutputMf, Rule, defuzzify,
+    AggMethod, AndMethod, Connective, DefuzzMethod, EvalOptions, Evaluator, Fis, FuzzyError,
+    FuzzyVariable, ImpMethod, MembershipFunction as M, OrMethod, OutputMf, Rule, defuzzify,
 };
 use proptest::prelude::*;
 
 fn close(actual: f64, expected: f64, tol: f64) {
-    assert!((actual - expected).abs() <= tol, "{actual:.17} != {expected:.17}");
+    assert!(
+        (actual - expected).abs() <= tol,
+        "{actual:.17} != {expected:.17}"
+    );
 }
 
 /// Two inputs, three Sugeno outputs MFs; the expected values are computed
@@ -21,13 +24,42 @@ fn small_sugeno(defuzz: DefuzzMethod) -> Fis {
     fis.defuzz_method = defuzz;
     fis.inputs.push(
         FuzzyVariable::new("x", [-10.0, 20.0])
-            .with_mf("A1", M::Trimf { a: -10.0, b: 0.0, c: 10.0 })
-            .with_mf("A2", M::Trimf { a: 0.0, b: 10.0, c: 20.0 }),
+            .with_mf(
+                "A1",
+                M::Trimf {
+                    a: -10.0,
+                    b: 0.0,
+                    c: 10.0,
+                },
+            )
+            .with_mf(
+                "A2",
+                M::Trimf {
+                    a: 0.0,
+                    b: 10.0,
+                    c: 20.0,
+                },
+            ),
     );
     fis.inputs.push(
         FuzzyVariable::new("y", [0.0, 10.0])
-            .with_mf("B1", M::Trapmf { a: 0.0, b: 0.0, c: 2.0, d: 6.0 })
-            .with_mf("B2", M::Trimf { a: 2.0, b: 6.0, c: 10.0 }),
+            .with_mf(
+                "B1",
+                M::Trapmf {
+                    a: 0.0,
+                    b: 0.0,
+                    c: 2.0,
+                    d: 6.0,
+                },
+            )
+            .with_mf(
+                "B2",
+                M::Trimf {
+                    a: 2.0,
+                    b: 6.0,
+                    c: 10.0,
+                },
+            ),
     );
     fis.outputs.push(
         FuzzyVariable::new("z", [0.0, 20.0])
@@ -37,8 +69,14 @@ fn small_sugeno(defuzz: DefuzzMethod) -> Fis {
     );
     fis.rules = vec![
         Rule::and(vec![1, 1], vec![1]),
-        Rule { weight: 0.5, ..Rule::or(vec![2, 2], vec![2]) },
-        Rule { weight: 0.1, ..Rule::and(vec![-1, 0], vec![3]) },
+        Rule {
+            weight: 0.5,
+            ..Rule::or(vec![2, 2], vec![2])
+        },
+        Rule {
+            weight: 0.1,
+            ..Rule::and(vec![-1, 0], vec![3])
+        },
         Rule::or(vec![0, 2], vec![0]),
     ];
     fis
@@ -52,10 +90,14 @@ fn sugeno_by_hand() {
     // R3: (1 - 0.8) * 1 = 0.2, weight 0.1 -> 0.02, z = 5.
     // R4: probor(0, 0.25) = 0.25 (don't care is 0 in OR), no consequent -> z = 0.
     // sum w = 1.07, sum w z = 0.6 + 2.2 + 0.1 = 2.9.
-    let wtaver = small_sugeno(DefuzzMethod::Wtaver).evaluate(&[2.0, 3.0]).unwrap();
+    let wtaver = small_sugeno(DefuzzMethod::Wtaver)
+        .evaluate(&[2.0, 3.0])
+        .unwrap();
     assert!(wtaver.fired);
     close(wtaver.outputs[0], 2.9 / 1.07, 1e-14);
-    let wtsum = small_sugeno(DefuzzMethod::Wtsum).evaluate(&[2.0, 3.0]).unwrap();
+    let wtsum = small_sugeno(DefuzzMethod::Wtsum)
+        .evaluate(&[2.0, 3.0])
+        .unwrap();
     close(wtsum.outputs[0], 2.9, 1e-14);
 }
 
@@ -80,20 +122,51 @@ fn small_mamdani(imp: ImpMethod, agg: AggMethod, defuzz: DefuzzMethod) -> Fis {
     fis.defuzz_method = defuzz;
     fis.inputs.push(
         FuzzyVariable::new("x", [-1.0, 2.0])
-            .with_mf("I1", M::Trimf { a: -1.0, b: 0.0, c: 1.0 })
-            .with_mf("I2", M::Trimf { a: 0.0, b: 1.0, c: 2.0 }),
+            .with_mf(
+                "I1",
+                M::Trimf {
+                    a: -1.0,
+                    b: 0.0,
+                    c: 1.0,
+                },
+            )
+            .with_mf(
+                "I2",
+                M::Trimf {
+                    a: 0.0,
+                    b: 1.0,
+                    c: 2.0,
+                },
+            ),
     );
     fis.outputs.push(
         FuzzyVariable::new("y", [0.0, 1.0])
-            .with_mf("O1", OutputMf::Set(M::Trimf { a: 0.0, b: 0.0, c: 1.0 }))
-            .with_mf("O2", OutputMf::Set(M::Trimf { a: 0.0, b: 1.0, c: 1.0 })),
+            .with_mf(
+                "O1",
+                OutputMf::Set(M::Trimf {
+                    a: 0.0,
+                    b: 0.0,
+                    c: 1.0,
+                }),
+            )
+            .with_mf(
+                "O2",
+                OutputMf::Set(M::Trimf {
+                    a: 0.0,
+                    b: 1.0,
+                    c: 1.0,
+                }),
+            ),
     );
     fis.rules = vec![Rule::and(vec![1], vec![1]), Rule::and(vec![2], vec![2])];
     fis
 }
 
 fn three_points() -> EvalOptions {
-    EvalOptions { grid_points: 3, ..EvalOptions::default() }
+    EvalOptions {
+        grid_points: 3,
+        ..EvalOptions::default()
+    }
 }
 
 #[test]
@@ -133,7 +206,12 @@ fn mamdani_defuzzifiers_by_hand() {
     }
     // At x = 0.75: w1 = 0.25, w2 = 0.75 -> [0.25, 0.5, 0.75]: all methods -> 1
     // except bisector (running sums 0.25, 0.75 >= 0.75 -> index 1 -> 0.5).
-    for (method, expected) in [(DefuzzMethod::Lom, 1.0), (DefuzzMethod::Som, 1.0), (DefuzzMethod::Mom, 1.0), (DefuzzMethod::Bisector, 0.5)] {
+    for (method, expected) in [
+        (DefuzzMethod::Lom, 1.0),
+        (DefuzzMethod::Som, 1.0),
+        (DefuzzMethod::Mom, 1.0),
+        (DefuzzMethod::Bisector, 0.5),
+    ] {
         let fis = small_mamdani(ImpMethod::Min, AggMethod::Max, method);
         let out = fis.evaluate_with(&[0.75], three_points()).unwrap();
         close(out.outputs[0], expected, 0.0);
@@ -181,7 +259,11 @@ fn defuzzify_on_hand_made_aggregates() {
     assert_eq!(defuzzify(DefuzzMethod::Lom, &zero, 0.0, 1.0, 7.0), 4.0);
     // The centroid is the plain discrete sum: a right triangle on 3 points.
     let tri = [0.0, 0.5, 1.0];
-    close(defuzzify(DefuzzMethod::Centroid, &tri, 0.0, 1.0, 0.0), (0.5 + 2.0) / 1.5, 1e-15);
+    close(
+        defuzzify(DefuzzMethod::Centroid, &tri, 0.0, 1.0, 0.0),
+        (0.5 + 2.0) / 1.5,
+        1e-15,
+    );
 }
 
 #[test]
@@ -208,12 +290,19 @@ fn errors_name_the_problem() {
     let fis = small_sugeno(DefuzzMethod::Wtaver);
     assert!(matches!(
         fis.evaluate(&[1.0]),
-        Err(FuzzyError::WrongInputCount { expected: 2, found: 1, .. })
+        Err(FuzzyError::WrongInputCount {
+            expected: 2,
+            found: 1,
+            ..
+        })
     ));
     let nan = fis.evaluate(&[1.0, f64::NAN]).unwrap_err();
     assert!(matches!(&nan, FuzzyError::NonFiniteInput { index: 2, name, .. } if name == "y"));
     assert!(nan.to_string().contains("input 2 ('y')"), "{nan}");
-    assert!(matches!(fis.evaluate(&[f64::INFINITY, 0.0]), Err(FuzzyError::NonFiniteInput { index: 1, .. })));
+    assert!(matches!(
+        fis.evaluate(&[f64::INFINITY, 0.0]),
+        Err(FuzzyError::NonFiniteInput { index: 1, .. })
+    ));
 
     let mut ev = Evaluator::new(&fis);
     let mut out = [0.0];
@@ -221,17 +310,28 @@ fn errors_name_the_problem() {
     assert!(!report.any_rule_fired);
     assert!(out[0].is_nan());
     let mut two = [0.0; 2];
-    assert!(matches!(ev.try_eval(&fis, &[0.0, 0.0], &mut two), Err(FuzzyError::WrongOutputCount { .. })));
+    assert!(matches!(
+        ev.try_eval(&fis, &[0.0, 0.0], &mut two),
+        Err(FuzzyError::WrongOutputCount { .. })
+    ));
 
     // Invalid systems are rejected when the evaluator is built, and the
     // infallible constructor keeps reporting the error.
     let mut bad = fis.clone();
     bad.rules[0].antecedent = vec![3, 1];
-    assert!(matches!(bad.validate(), Err(FuzzyError::InvalidSystem { .. })));
+    assert!(matches!(
+        bad.validate(),
+        Err(FuzzyError::InvalidSystem { .. })
+    ));
     assert!(Evaluator::with_options(&bad, EvalOptions::default()).is_err());
     let mut ev = Evaluator::new(&bad);
     assert!(ev.try_eval(&bad, &[0.0, 0.0], &mut out).is_err());
-    assert!(ev.eval(&bad, &[0.0, 0.0], &mut out) == fuzzy_logic::EvalReport { any_rule_fired: false });
+    assert!(
+        ev.eval(&bad, &[0.0, 0.0], &mut out)
+            == fuzzy_logic::EvalReport {
+                any_rule_fired: false
+            }
+    );
     assert!(out[0].is_nan());
 
     let mut not_sugeno = fis.clone();
@@ -246,7 +346,16 @@ fn errors_name_the_problem() {
     let mut wrong_defuzz = fis;
     wrong_defuzz.defuzz_method = DefuzzMethod::Centroid;
     assert!(wrong_defuzz.validate().is_err());
-    assert!(Evaluator::with_options(&small_mamdani(ImpMethod::Min, AggMethod::Max, DefuzzMethod::Lom), EvalOptions { grid_points: 1, clip_inputs: false }).is_err());
+    assert!(
+        Evaluator::with_options(
+            &small_mamdani(ImpMethod::Min, AggMethod::Max, DefuzzMethod::Lom),
+            EvalOptions {
+                grid_points: 1,
+                clip_inputs: false
+            }
+        )
+        .is_err()
+    );
 }
 
 #[test]
@@ -256,7 +365,10 @@ fn evaluator_refuses_a_larger_system() {
     larger.rules.push(Rule::and(vec![1], vec![2]));
     let mut ev = Evaluator::new(&small);
     let mut out = [0.0];
-    assert!(matches!(ev.try_eval(&larger, &[0.25], &mut out), Err(FuzzyError::EvaluatorMismatch { .. })));
+    assert!(matches!(
+        ev.try_eval(&larger, &[0.25], &mut out),
+        Err(FuzzyError::EvaluatorMismatch { .. })
+    ));
 }
 
 // ---------------------------------------------------------------- properties
@@ -289,58 +401,85 @@ fn any_mamdani() -> impl Strategy<Value = Fis> {
             ],
             1..=4,
         ),
-        prop::collection::vec((any::<u32>(), any::<u32>(), 0.0..=1.0_f64, any::<bool>(), any::<bool>()), 1..=8),
+        prop::collection::vec(
+            (
+                any::<u32>(),
+                any::<u32>(),
+                0.0..=1.0_f64,
+                any::<bool>(),
+                any::<bool>(),
+            ),
+            1..=8,
+        ),
         (0..2usize, 0..2usize, 0..2usize, 0..3usize, 0..5usize),
     )
-        .prop_map(|(inputs, (lo, width), outs, rules, (and, or, imp, agg, defuzz))| {
-            let mut fis = Fis::mamdani("random");
-            fis.and_method = [AndMethod::Min, AndMethod::Prod][and];
-            fis.or_method = [OrMethod::Max, OrMethod::Probor][or];
-            fis.imp_method = [ImpMethod::Min, ImpMethod::Prod][imp];
-            fis.agg_method = [AggMethod::Max, AggMethod::Sum, AggMethod::Probor][agg];
-            fis.defuzz_method =
-                [DefuzzMethod::Centroid, DefuzzMethod::Bisector, DefuzzMethod::Mom, DefuzzMethod::Lom, DefuzzMethod::Som]
-                    [defuzz];
-            for (i, mfs) in inputs.into_iter().enumerate() {
-                let mut var = FuzzyVariable::new(format!("in{i}"), [-1.0, 1.0]);
-                for (j, mf) in mfs.into_iter().enumerate() {
-                    var = var.with_mf(format!("m{j}"), mf);
+        .prop_map(
+            |(inputs, (lo, width), outs, rules, (and, or, imp, agg, defuzz))| {
+                let mut fis = Fis::mamdani("random");
+                fis.and_method = [AndMethod::Min, AndMethod::Prod][and];
+                fis.or_method = [OrMethod::Max, OrMethod::Probor][or];
+                fis.imp_method = [ImpMethod::Min, ImpMethod::Prod][imp];
+                fis.agg_method = [AggMethod::Max, AggMethod::Sum, AggMethod::Probor][agg];
+                fis.defuzz_method = [
+                    DefuzzMethod::Centroid,
+                    DefuzzMethod::Bisector,
+                    DefuzzMethod::Mom,
+                    DefuzzMethod::Lom,
+                    DefuzzMethod::Som,
+                ][defuzz];
+                for (i, mfs) in inputs.into_iter().enumerate() {
+                    let mut var = FuzzyVariable::new(format!("in{i}"), [-1.0, 1.0]);
+                    for (j, mf) in mfs.into_iter().enumerate() {
+                        var = var.with_mf(format!("m{j}"), mf);
+                    }
+                    fis.inputs.push(var);
                 }
-                fis.inputs.push(var);
-            }
-            // Output sets are defined on [0, 1] and mapped to [lo, lo + width].
-            let mut out = FuzzyVariable::new("out", [lo, lo + width]);
-            for (j, mf) in outs.into_iter().enumerate() {
-                let scaled = match mf {
-                    M::Gaussmf { sigma, c } => M::Gaussmf { sigma: sigma * width, c: lo + c * width },
-                    M::Trimf { a, b, c } => M::Trimf { a: lo + a * width, b: lo + b * width, c: lo + c * width },
-                    other => other,
-                };
-                out = out.with_mf(format!("o{j}"), OutputMf::Set(scaled));
-            }
-            let out_n = out.mfs.len() as u32;
-            fis.outputs.push(out);
-            for (seed, cseed, weight, or, negate) in rules {
-                let antecedent: Vec<i32> = fis
-                    .inputs
-                    .iter()
-                    .enumerate()
-                    .map(|(i, v)| {
-                        let n = v.mfs.len() as u32 + 1;
-                        let k = ((seed >> (8 * i)) % n) as i32;
-                        if negate && k > 0 { -k } else { k }
-                    })
-                    .collect();
-                let mut antecedent = antecedent;
-                if antecedent.iter().all(|&k| k == 0) {
-                    antecedent[0] = 1;
+                // Output sets are defined on [0, 1] and mapped to [lo, lo + width].
+                let mut out = FuzzyVariable::new("out", [lo, lo + width]);
+                for (j, mf) in outs.into_iter().enumerate() {
+                    let scaled = match mf {
+                        M::Gaussmf { sigma, c } => M::Gaussmf {
+                            sigma: sigma * width,
+                            c: lo + c * width,
+                        },
+                        M::Trimf { a, b, c } => M::Trimf {
+                            a: lo + a * width,
+                            b: lo + b * width,
+                            c: lo + c * width,
+                        },
+                        other => other,
+                    };
+                    out = out.with_mf(format!("o{j}"), OutputMf::Set(scaled));
                 }
-                let consequent = vec![(cseed % out_n) as i32 + 1];
-                let connective = if or { Connective::Or } else { Connective::And };
-                fis.rules.push(Rule { antecedent, consequent, weight, connective });
-            }
-            fis
-        })
+                let out_n = out.mfs.len() as u32;
+                fis.outputs.push(out);
+                for (seed, cseed, weight, or, negate) in rules {
+                    let antecedent: Vec<i32> = fis
+                        .inputs
+                        .iter()
+                        .enumerate()
+                        .map(|(i, v)| {
+                            let n = v.mfs.len() as u32 + 1;
+                            let k = ((seed >> (8 * i)) % n) as i32;
+                            if negate && k > 0 { -k } else { k }
+                        })
+                        .collect();
+                    let mut antecedent = antecedent;
+                    if antecedent.iter().all(|&k| k == 0) {
+                        antecedent[0] = 1;
+                    }
+                    let consequent = vec![(cseed % out_n) as i32 + 1];
+                    let connective = if or { Connective::Or } else { Connective::And };
+                    fis.rules.push(Rule {
+                        antecedent,
+                        consequent,
+                        weight,
+                        connective,
+                    });
+                }
+                fis
+            },
+        )
 }
 
 proptest! {

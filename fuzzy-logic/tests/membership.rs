@@ -10,7 +10,11 @@ fn close(actual: f64, expected: f64) {
 
 #[test]
 fn trimf_characteristic_points() {
-    let f = M::Trimf { a: 0.0, b: 1.0, c: 3.0 };
+    let f = M::Trimf {
+        a: 0.0,
+        b: 1.0,
+        c: 3.0,
+    };
     close(f.eval(1.0), 1.0);
     close(f.eval(0.5), 0.5);
     close(f.eval(2.0), 0.5);
@@ -23,18 +27,30 @@ fn trimf_characteristic_points() {
 #[test]
 fn trimf_degenerate_cases() {
     // a = b = c: 1 exactly at a.
-    let point = M::Trimf { a: 2.0, b: 2.0, c: 2.0 };
+    let point = M::Trimf {
+        a: 2.0,
+        b: 2.0,
+        c: 2.0,
+    };
     assert_eq!(point.eval(2.0), 1.0);
     assert_eq!(point.eval(2.0 + 1e-12), 0.0);
     assert_eq!(point.eval(1.0), 0.0);
     // a = b: (c - x)/(c - b) on [b, c], 0 elsewhere (also left of a).
-    let left = M::Trimf { a: 0.0, b: 0.0, c: 2.0 };
+    let left = M::Trimf {
+        a: 0.0,
+        b: 0.0,
+        c: 2.0,
+    };
     assert_eq!(left.eval(0.0), 1.0);
     close(left.eval(1.0), 0.5);
     assert_eq!(left.eval(-0.1), 0.0);
     assert_eq!(left.eval(2.5), 0.0);
     // b = c: (x - a)/(b - a) on [a, b], 0 elsewhere (also right of c).
-    let right = M::Trimf { a: 0.0, b: 2.0, c: 2.0 };
+    let right = M::Trimf {
+        a: 0.0,
+        b: 2.0,
+        c: 2.0,
+    };
     assert_eq!(right.eval(2.0), 1.0);
     close(right.eval(1.0), 0.5);
     assert_eq!(right.eval(2.1), 0.0);
@@ -43,25 +59,45 @@ fn trimf_degenerate_cases() {
 
 #[test]
 fn trapmf_characteristic_and_degenerate_points() {
-    let f = M::Trapmf { a: 0.0, b: 1.0, c: 2.0, d: 4.0 };
+    let f = M::Trapmf {
+        a: 0.0,
+        b: 1.0,
+        c: 2.0,
+        d: 4.0,
+    };
     close(f.eval(0.5), 0.5);
     close(f.eval(1.5), 1.0);
     close(f.eval(3.0), 0.5);
     close(f.eval(-1.0), 0.0);
     close(f.eval(5.0), 0.0);
     // SPEC A.2: a = b gives 0 outside [a, d]; the 9.1 "N" set is 0 for s < -1.
-    let n = M::Trapmf { a: -1.0, b: -1.0, c: -0.12, d: 0.0 };
+    let n = M::Trapmf {
+        a: -1.0,
+        b: -1.0,
+        c: -0.12,
+        d: 0.0,
+    };
     assert_eq!(n.eval(-1.0), 1.0);
     assert_eq!(n.eval(-1.5), 0.0);
     assert_eq!(n.eval(-1e6), 0.0);
     close(n.eval(-0.06), 0.5);
     assert_eq!(n.eval(0.1), 0.0);
     // c = d: 0 right of d.
-    let p = M::Trapmf { a: 0.0, b: 0.12, c: 1.0, d: 1.0 };
+    let p = M::Trapmf {
+        a: 0.0,
+        b: 0.12,
+        c: 1.0,
+        d: 1.0,
+    };
     assert_eq!(p.eval(1.0), 1.0);
     assert_eq!(p.eval(1.0001), 0.0);
     // a = b = c = d: 1 exactly at the point.
-    let point = M::Trapmf { a: 1.0, b: 1.0, c: 1.0, d: 1.0 };
+    let point = M::Trapmf {
+        a: 1.0,
+        b: 1.0,
+        c: 1.0,
+        d: 1.0,
+    };
     assert_eq!(point.eval(1.0), 1.0);
     assert_eq!(point.eval(0.5), 0.0);
     assert_eq!(point.eval(1.5), 0.0);
@@ -73,29 +109,75 @@ fn gaussian_functions() {
     assert_eq!(g.eval(1.0), 1.0);
     close(g.eval(3.0), (-0.5_f64).exp());
     close(g.eval(-1.0), (-0.5_f64).exp());
-    let g2 = M::Gauss2mf { sig1: 1.0, c1: 0.0, sig2: 2.0, c2: 3.0 };
+    let g2 = M::Gauss2mf {
+        sig1: 1.0,
+        c1: 0.0,
+        sig2: 2.0,
+        c2: 3.0,
+    };
     assert_eq!(g2.eval(1.5), 1.0);
     assert_eq!(g2.eval(0.0), 1.0);
     assert_eq!(g2.eval(3.0), 1.0);
     close(g2.eval(-1.0), (-0.5_f64).exp());
     close(g2.eval(5.0), (-0.5_f64).exp());
     // c1 > c2: MATLAB multiplies both flanks, so the peak is below 1.
-    let crossed = M::Gauss2mf { sig1: 1.0, c1: 1.0, sig2: 1.0, c2: -1.0 };
+    let crossed = M::Gauss2mf {
+        sig1: 1.0,
+        c1: 1.0,
+        sig2: 1.0,
+        c2: -1.0,
+    };
     close(crossed.eval(0.0), (-0.5_f64).exp() * (-0.5_f64).exp());
 }
 
 #[test]
 fn gbellmf_peak_crossovers_and_degenerate_exponent() {
-    let f = M::Gbellmf { a: 2.0, b: 4.0, c: 6.0 };
+    let f = M::Gbellmf {
+        a: 2.0,
+        b: 4.0,
+        c: 6.0,
+    };
     assert_eq!(f.eval(6.0), 1.0);
     close(f.eval(8.0), 0.5);
     close(f.eval(4.0), 0.5);
     close(f.eval(10.0), 1.0 / (1.0 + 2.0_f64.powi(8)));
     // fis.c: b = 0 at the centre gives 0.5, b < 0 at the centre gives 0.
-    assert_eq!(M::Gbellmf { a: 1.0, b: 0.0, c: 0.0 }.eval(0.0), 0.5);
-    assert_eq!(M::Gbellmf { a: 1.0, b: 0.0, c: 0.0 }.eval(3.0), 0.5);
-    assert_eq!(M::Gbellmf { a: 1.0, b: -1.0, c: 0.0 }.eval(0.0), 0.0);
-    close(M::Gbellmf { a: 1.0, b: -1.0, c: 0.0 }.eval(1.0), 0.5);
+    assert_eq!(
+        M::Gbellmf {
+            a: 1.0,
+            b: 0.0,
+            c: 0.0
+        }
+        .eval(0.0),
+        0.5
+    );
+    assert_eq!(
+        M::Gbellmf {
+            a: 1.0,
+            b: 0.0,
+            c: 0.0
+        }
+        .eval(3.0),
+        0.5
+    );
+    assert_eq!(
+        M::Gbellmf {
+            a: 1.0,
+            b: -1.0,
+            c: 0.0
+        }
+        .eval(0.0),
+        0.0
+    );
+    close(
+        M::Gbellmf {
+            a: 1.0,
+            b: -1.0,
+            c: 0.0,
+        }
+        .eval(1.0),
+        0.5,
+    );
 }
 
 #[test]
@@ -108,13 +190,28 @@ fn sigmoids() {
     let decreasing = M::Sigmf { a: -5.0, c: 3.0 };
     assert_eq!(decreasing.eval(3.0), 0.5);
     close(decreasing.eval(2.0), 1.0 / (1.0 + (-5.0_f64).exp()));
-    let d = M::Dsigmf { a1: 5.0, c1: 2.0, a2: 5.0, c2: 7.0 };
+    let d = M::Dsigmf {
+        a1: 5.0,
+        c1: 2.0,
+        a2: 5.0,
+        c2: 7.0,
+    };
     close(d.eval(2.0), 0.5 - 1.0 / (1.0 + 25.0_f64.exp()));
     close(d.eval(7.0), (1.0 / (1.0 + (-25.0_f64).exp()) - 0.5).abs());
     // The absolute value: swapped sigmoids give the same magnitude.
-    let swapped = M::Dsigmf { a1: 5.0, c1: 7.0, a2: 5.0, c2: 2.0 };
+    let swapped = M::Dsigmf {
+        a1: 5.0,
+        c1: 7.0,
+        a2: 5.0,
+        c2: 2.0,
+    };
     close(swapped.eval(4.5), d.eval(4.5));
-    let p = M::Psigmf { a1: 2.0, c1: 3.0, a2: -5.0, c2: 8.0 };
+    let p = M::Psigmf {
+        a1: 2.0,
+        c1: 3.0,
+        a2: -5.0,
+        c2: 8.0,
+    };
     close(p.eval(3.0), 0.5 / (1.0 + (-25.0_f64).exp()));
     close(p.eval(8.0), 0.5 / (1.0 + (-10.0_f64).exp()));
 }
@@ -142,7 +239,12 @@ fn spline_functions() {
     let s_step = M::Smf { a: 2.0, b: 2.0 };
     assert_eq!(s_step.eval(2.0), 1.0);
     assert_eq!(s_step.eval(1.9999), 0.0);
-    let pi = M::Pimf { a: 1.0, b: 4.0, c: 5.0, d: 10.0 };
+    let pi = M::Pimf {
+        a: 1.0,
+        b: 4.0,
+        c: 5.0,
+        d: 10.0,
+    };
     assert_eq!(pi.eval(4.5), 1.0);
     assert_eq!(pi.eval(2.5), 0.5);
     assert_eq!(pi.eval(7.5), 0.5);
@@ -153,27 +255,92 @@ fn spline_functions() {
 #[test]
 fn names_params_and_checks_round_trip() {
     let all = [
-        M::Trimf { a: 0.0, b: 1.0, c: 2.0 },
-        M::Trapmf { a: 0.0, b: 1.0, c: 2.0, d: 3.0 },
+        M::Trimf {
+            a: 0.0,
+            b: 1.0,
+            c: 2.0,
+        },
+        M::Trapmf {
+            a: 0.0,
+            b: 1.0,
+            c: 2.0,
+            d: 3.0,
+        },
         M::Gaussmf { sigma: 1.0, c: 0.0 },
-        M::Gauss2mf { sig1: 1.0, c1: 0.0, sig2: 2.0, c2: 1.0 },
-        M::Gbellmf { a: 1.0, b: 2.0, c: 0.0 },
+        M::Gauss2mf {
+            sig1: 1.0,
+            c1: 0.0,
+            sig2: 2.0,
+            c2: 1.0,
+        },
+        M::Gbellmf {
+            a: 1.0,
+            b: 2.0,
+            c: 0.0,
+        },
         M::Sigmf { a: 1.0, c: 0.0 },
-        M::Dsigmf { a1: 1.0, c1: 0.0, a2: 2.0, c2: 1.0 },
-        M::Psigmf { a1: 1.0, c1: 0.0, a2: -2.0, c2: 1.0 },
+        M::Dsigmf {
+            a1: 1.0,
+            c1: 0.0,
+            a2: 2.0,
+            c2: 1.0,
+        },
+        M::Psigmf {
+            a1: 1.0,
+            c1: 0.0,
+            a2: -2.0,
+            c2: 1.0,
+        },
         M::Zmf { a: 0.0, b: 1.0 },
         M::Smf { a: 0.0, b: 1.0 },
-        M::Pimf { a: 0.0, b: 1.0, c: 2.0, d: 3.0 },
+        M::Pimf {
+            a: 0.0,
+            b: 1.0,
+            c: 2.0,
+            d: 3.0,
+        },
     ];
     for f in &all {
         assert!(f.check().is_ok());
         assert_eq!(M::from_params(f.type_name(), &f.params()).as_ref(), Some(f));
     }
-    assert!(M::Trimf { a: 1.0, b: 0.0, c: 2.0 }.check().is_err());
-    assert!(M::Trapmf { a: 0.0, b: 2.0, c: 1.0, d: 3.0 }.check().is_err());
+    assert!(
+        M::Trimf {
+            a: 1.0,
+            b: 0.0,
+            c: 2.0
+        }
+        .check()
+        .is_err()
+    );
+    assert!(
+        M::Trapmf {
+            a: 0.0,
+            b: 2.0,
+            c: 1.0,
+            d: 3.0
+        }
+        .check()
+        .is_err()
+    );
     assert!(M::Gaussmf { sigma: 0.0, c: 0.0 }.check().is_err());
-    assert!(M::Gbellmf { a: 0.0, b: 1.0, c: 0.0 }.check().is_err());
-    assert!(M::Sigmf { a: f64::NAN, c: 0.0 }.check().is_err());
+    assert!(
+        M::Gbellmf {
+            a: 0.0,
+            b: 1.0,
+            c: 0.0
+        }
+        .check()
+        .is_err()
+    );
+    assert!(
+        M::Sigmf {
+            a: f64::NAN,
+            c: 0.0
+        }
+        .check()
+        .is_err()
+    );
     assert!(M::from_params("trimf", &[0.0, 1.0]).is_none());
     assert!(M::from_params("nosuchmf", &[0.0]).is_none());
 }
@@ -209,7 +376,12 @@ fn any_mf() -> impl Strategy<Value = M> {
             M::Trapmf { a, b: a, c: d, d }
         }),
         (nonzero(), p()).prop_map(|(sigma, c)| M::Gaussmf { sigma, c }),
-        (nonzero(), p(), nonzero(), p()).prop_map(|(sig1, c1, sig2, c2)| M::Gauss2mf { sig1, c1, sig2, c2 }),
+        (nonzero(), p(), nonzero(), p()).prop_map(|(sig1, c1, sig2, c2)| M::Gauss2mf {
+            sig1,
+            c1,
+            sig2,
+            c2
+        }),
         (nonzero(), -10.0..10.0, p()).prop_map(|(a, b, c)| M::Gbellmf { a, b, c }),
         (p(), p()).prop_map(|(a, c)| M::Sigmf { a, c }),
         (p(), p(), p(), p()).prop_map(|(a1, c1, a2, c2)| M::Dsigmf { a1, c1, a2, c2 }),

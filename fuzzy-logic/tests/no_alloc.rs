@@ -1,7 +1,9 @@
 //! `Evaluator::eval` and `BasisFunctions::eval` do not allocate: counted
 //! with a global allocator wrapper (this test binary only).
 
-use fuzzy_logic::{BasisFunctions, Evaluator, book_gaussian_sets_9_3, parse_fis, switching_sets_9_5};
+use fuzzy_logic::{
+    BasisFunctions, Evaluator, book_gaussian_sets_9_3, parse_fis, switching_sets_9_5,
+};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -44,7 +46,10 @@ fn evaluation_does_not_allocate() {
         parse_fis(SUGENO).unwrap(),
     ];
     let mut evaluators: Vec<Evaluator> = systems.iter().map(Evaluator::new).collect();
-    let basis_93 = BasisFunctions::new(vec![book_gaussian_sets_9_3(), book_gaussian_sets_9_3()], 0.0);
+    let basis_93 = BasisFunctions::new(
+        vec![book_gaussian_sets_9_3(), book_gaussian_sets_9_3()],
+        0.0,
+    );
     let basis_95 = BasisFunctions::new(vec![switching_sets_9_5(false)], 0.001);
     let mut xi = vec![0.0; 25];
     let mut phi = vec![0.0; 3];
@@ -67,5 +72,10 @@ fn evaluation_does_not_allocate() {
     }
     let after = ALLOCATIONS.load(Ordering::SeqCst);
     assert!(checksum.is_finite());
-    assert_eq!(after - before, 0, "{} allocations in 2000 steps", after - before);
+    assert_eq!(
+        after - before,
+        0,
+        "{} allocations in 2000 steps",
+        after - before
+    );
 }

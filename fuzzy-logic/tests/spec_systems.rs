@@ -3,8 +3,8 @@
 //! exactly what this crate writes for the systems as SPEC describes them.
 
 use fuzzy_logic::{
-    AggMethod, AndMethod, DefuzzMethod, EvalOptions, Evaluator, Fis, FuzzyVariable, ImpMethod, MembershipFunction as M,
-    OrMethod, OutputMf, Rule, parse_fis, write_fis,
+    AggMethod, AndMethod, DefuzzMethod, EvalOptions, Evaluator, Fis, FuzzyVariable, ImpMethod,
+    MembershipFunction as M, OrMethod, OutputMf, Rule, parse_fis, write_fis,
 };
 
 const FSMC: &str = include_str!("../../fmu-controller/resources/fsmc.fis");
@@ -20,17 +20,68 @@ fn fsmc_from_spec() -> Fis {
     fis.defuzz_method = DefuzzMethod::Lom;
     fis.inputs.push(
         FuzzyVariable::new("s", [-1.0, 1.0])
-            .with_mf("N", M::Trapmf { a: -1.0, b: -1.0, c: -0.12, d: 0.0 })
-            .with_mf("Z", M::Trimf { a: -0.12, b: 0.0, c: 0.12 })
-            .with_mf("P", M::Trapmf { a: 0.0, b: 0.12, c: 1.0, d: 1.0 }),
+            .with_mf(
+                "N",
+                M::Trapmf {
+                    a: -1.0,
+                    b: -1.0,
+                    c: -0.12,
+                    d: 0.0,
+                },
+            )
+            .with_mf(
+                "Z",
+                M::Trimf {
+                    a: -0.12,
+                    b: 0.0,
+                    c: 0.12,
+                },
+            )
+            .with_mf(
+                "P",
+                M::Trapmf {
+                    a: 0.0,
+                    b: 0.12,
+                    c: 1.0,
+                    d: 1.0,
+                },
+            ),
     );
     fis.outputs.push(
         FuzzyVariable::new("Mu", [-1.0, 1.0])
-            .with_mf("N", OutputMf::Set(M::Trapmf { a: -1.0, b: -1.0, c: -0.5, d: 0.0 }))
-            .with_mf("Z", OutputMf::Set(M::Trapmf { a: 0.0, b: 0.1, c: 0.2, d: 0.3 }))
-            .with_mf("P", OutputMf::Set(M::Trapmf { a: 0.0, b: 0.5, c: 1.0, d: 1.0 })),
+            .with_mf(
+                "N",
+                OutputMf::Set(M::Trapmf {
+                    a: -1.0,
+                    b: -1.0,
+                    c: -0.5,
+                    d: 0.0,
+                }),
+            )
+            .with_mf(
+                "Z",
+                OutputMf::Set(M::Trapmf {
+                    a: 0.0,
+                    b: 0.1,
+                    c: 0.2,
+                    d: 0.3,
+                }),
+            )
+            .with_mf(
+                "P",
+                OutputMf::Set(M::Trapmf {
+                    a: 0.0,
+                    b: 0.5,
+                    c: 1.0,
+                    d: 1.0,
+                }),
+            ),
     );
-    fis.rules = vec![Rule::and(vec![1], vec![3]), Rule::and(vec![2], vec![2]), Rule::and(vec![3], vec![3])];
+    fis.rules = vec![
+        Rule::and(vec![1], vec![3]),
+        Rule::and(vec![2], vec![2]),
+        Rule::and(vec![3], vec![3]),
+    ];
     fis
 }
 
@@ -40,17 +91,59 @@ fn smc_fuzz_from_spec() -> Fis {
     fis.inputs.push(
         FuzzyVariable::new("sds", [-15.0, 15.0])
             .with_mf("NB", M::Zmf { a: -15.0, b: -5.0 })
-            .with_mf("NM", M::Trimf { a: -15.0, b: -10.0, c: 0.0 })
-            .with_mf("Z", M::Trimf { a: -10.0, b: 0.0, c: 10.0 })
-            .with_mf("PM", M::Trimf { a: 0.0, b: 10.0, c: 15.0 })
+            .with_mf(
+                "NM",
+                M::Trimf {
+                    a: -15.0,
+                    b: -10.0,
+                    c: 0.0,
+                },
+            )
+            .with_mf(
+                "Z",
+                M::Trimf {
+                    a: -10.0,
+                    b: 0.0,
+                    c: 10.0,
+                },
+            )
+            .with_mf(
+                "PM",
+                M::Trimf {
+                    a: 0.0,
+                    b: 10.0,
+                    c: 15.0,
+                },
+            )
             .with_mf("PB", M::Smf { a: 5.0, b: 15.0 }),
     );
     fis.outputs.push(
         FuzzyVariable::new("dk", [-1.5, 1.5])
             .with_mf("NB", OutputMf::Set(M::Zmf { a: -1.5, b: -0.5 }))
-            .with_mf("NM", OutputMf::Set(M::Trimf { a: -1.0, b: -0.5, c: 0.0 }))
-            .with_mf("Z", OutputMf::Set(M::Trimf { a: -0.5, b: 0.0, c: 0.5 }))
-            .with_mf("PM", OutputMf::Set(M::Trimf { a: 0.0, b: 0.5, c: 1.0 }))
+            .with_mf(
+                "NM",
+                OutputMf::Set(M::Trimf {
+                    a: -1.0,
+                    b: -0.5,
+                    c: 0.0,
+                }),
+            )
+            .with_mf(
+                "Z",
+                OutputMf::Set(M::Trimf {
+                    a: -0.5,
+                    b: 0.0,
+                    c: 0.5,
+                }),
+            )
+            .with_mf(
+                "PM",
+                OutputMf::Set(M::Trimf {
+                    a: 0.0,
+                    b: 0.5,
+                    c: 1.0,
+                }),
+            )
             .with_mf("PB", OutputMf::Set(M::Smf { a: 0.5, b: 1.5 })),
     );
     fis.rules = (1..=5).map(|i| Rule::and(vec![i], vec![i])).collect();
@@ -105,7 +198,10 @@ fn fsmc_mu_table() {
         for s in [s_abs, -s_abs] {
             let (value, fired) = mu(&fis, &mut ev, s);
             assert!(fired, "s = {s}");
-            assert!((value - expected).abs() < 1e-15, "s = {s}: Mu = {value:.17}, SPEC {expected}");
+            assert!(
+                (value - expected).abs() < 1e-15,
+                "s = {s}: Mu = {value:.17}, SPEC {expected}"
+            );
         }
     }
     // Exactly the grid value for 0.2, not 0.2 itself.
@@ -126,7 +222,14 @@ fn fsmc_outside_range_is_midpoint_not_clipped() {
     assert_eq!(eval.outputs, vec![0.0]);
     assert!(!eval.fired);
 
-    let mut clipped = Evaluator::with_options(&fis, EvalOptions { clip_inputs: true, ..EvalOptions::default() }).unwrap();
+    let mut clipped = Evaluator::with_options(
+        &fis,
+        EvalOptions {
+            clip_inputs: true,
+            ..EvalOptions::default()
+        },
+    )
+    .unwrap();
     assert_eq!(mu(&fis, &mut clipped, 1.5), (1.0, true));
 }
 
@@ -155,20 +258,41 @@ fn smc_fuzz_values() {
     let (at_zero, fired) = mu(&fis, &mut ev, 0.0);
     assert!(fired);
     assert!(at_zero.abs() < 1e-15, "dK(0) = {at_zero:e}");
-    for (x, expected) in [(1.0, 0.066_376_7), (5.0, 0.250_163_1), (10.0, 0.765_837_0), (15.0, 1.216_975_6)] {
+    for (x, expected) in [
+        (1.0, 0.066_376_7),
+        (5.0, 0.250_163_1),
+        (10.0, 0.765_837_0),
+        (15.0, 1.216_975_6),
+    ] {
         for sign in [1.0, -1.0] {
             let value = mu(&fis, &mut ev, sign * x).0;
-            assert!((value - sign * expected).abs() < 1e-7, "dK({}) = {value}, SPEC {}", sign * x, sign * expected);
+            assert!(
+                (value - sign * expected).abs() < 1e-7,
+                "dK({}) = {value}, SPEC {}",
+                sign * x,
+                sign * expected
+            );
         }
     }
     for x in [15.0, 15.5, 20.0, 100.0, 1e6] {
         for sign in [1.0, -1.0] {
             let value = mu(&fis, &mut ev, sign * x).0;
-            assert!((value - sign * 1.216_975_6).abs() < 1e-7, "dK({}) = {value}", sign * x);
+            assert!(
+                (value - sign * 1.216_975_6).abs() < 1e-7,
+                "dK({}) = {value}",
+                sign * x
+            );
         }
     }
     // |x| > 15 gives the same value with or without clipping (SPEC 2.4).
-    let mut clipped = Evaluator::with_options(&fis, EvalOptions { clip_inputs: true, ..EvalOptions::default() }).unwrap();
+    let mut clipped = Evaluator::with_options(
+        &fis,
+        EvalOptions {
+            clip_inputs: true,
+            ..EvalOptions::default()
+        },
+    )
+    .unwrap();
     for x in [16.0, -16.0, 40.0] {
         assert_eq!(mu(&fis, &mut clipped, x).0, mu(&fis, &mut ev, x).0);
     }

@@ -26,12 +26,19 @@ fn usage() -> ExitCode {
 fn numbers(line: &str) -> Result<Vec<f64>, String> {
     line.split(|c: char| c == ',' || c.is_whitespace())
         .filter(|t| !t.is_empty())
-        .map(|t| t.parse::<f64>().map_err(|_| format!("'{t}' is not a number")))
+        .map(|t| {
+            t.parse::<f64>()
+                .map_err(|_| format!("'{t}' is not a number"))
+        })
         .collect()
 }
 
 fn format17(x: f64) -> String {
-    if x.is_finite() { format!("{x:.16e}") } else { format!("{x}") }
+    if x.is_finite() {
+        format!("{x:.16e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 fn run_mf(args: &[String]) -> ExitCode {
@@ -46,7 +53,10 @@ fn run_mf(args: &[String]) -> ExitCode {
         }
     };
     let Some(mf) = MembershipFunction::from_params(type_name, &params) else {
-        eprintln!("fuzzy-eval: '{type_name}' with {} parameters is not a MATLAB membership function", params.len());
+        eprintln!(
+            "fuzzy-eval: '{type_name}' with {} parameters is not a MATLAB membership function",
+            params.len()
+        );
         return ExitCode::from(2);
     };
     let stdout = io::stdout();
@@ -69,7 +79,11 @@ fn run_mf(args: &[String]) -> ExitCode {
             }
         }
     }
-    if failed { ExitCode::from(1) } else { ExitCode::SUCCESS }
+    if failed {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    }
 }
 
 fn main() -> ExitCode {
@@ -125,7 +139,9 @@ fn main() -> ExitCode {
             continue;
         }
         let result = numbers(&line).and_then(|inputs| {
-            evaluator.try_eval(&fis, &inputs, &mut outputs).map_err(|e| e.to_string())
+            evaluator
+                .try_eval(&fis, &inputs, &mut outputs)
+                .map_err(|e| e.to_string())
         });
         let fired = match result {
             Ok(report) => report.any_rule_fired,
@@ -142,5 +158,9 @@ fn main() -> ExitCode {
         }
         let _ = writeln!(out, "{}", fields.join(" "));
     }
-    if failed { ExitCode::from(1) } else { ExitCode::SUCCESS }
+    if failed {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    }
 }
