@@ -57,9 +57,17 @@ fn same_inputs_give_the_same_fmu_bytes() {
     let lib = fake_lib_dir(&e);
     let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
     let pa = fmu::package(&e, lib.path(), a.path()).unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1100)); // a different wall-clock second
     let pb = fmu::package(&e, lib.path(), b.path()).unwrap();
-    assert_eq!(std::fs::read(pa).unwrap(), std::fs::read(pb).unwrap());
+    assert_eq!(std::fs::read(&pa).unwrap(), std::fs::read(pb).unwrap());
+    // Nothing depends on the clock: every member carries the zip epoch, 1980-01-01 00:00:00.
+    let mut z = zip::ZipArchive::new(std::fs::File::open(&pa).unwrap()).unwrap();
+    for i in 0..z.len() {
+        let m = z.by_index(i).unwrap();
+        let t = m.last_modified().expect("a timestamp");
+        let stamp = (t.year(), t.month(), t.day(), t.hour(), t.minute(), t.second());
+        assert_eq!(stamp, (1980, 1, 1, 0, 0, 0), "{}", m.name());
+        assert_eq!(m.unix_mode().map(|mode| mode & 0o777), Some(0o644), "{}", m.name());
+    }
 }
 
 #[test]
@@ -147,7 +155,7 @@ fn ssp_holds_the_ssd_the_referenced_fmus_and_parameter_sets() {
     assert!(err.contains("resources/B.fmu") && err.contains("package"), "{err}");
 
     std::fs::write(fmus.join("B.fmu"), "fmu B").unwrap();
-    assert_eq!(ssp::systems(&root.path().join("systems")).unwrap(), [sys.clone()]);
+    assert_eq!(ssp::systems(&root.path().join("systems")).unwrap(), std::slice::from_ref(&sys));
     let out = ssp::build(&sys, &fmus, &root.path().join("ssp")).unwrap();
     assert_eq!(out, root.path().join("ssp/demo.ssp"));
     let members = read_zip(&out);

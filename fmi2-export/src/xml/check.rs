@@ -158,35 +158,32 @@ fn check_values(v: &Variable, p: &mut Vec<String>) {
                     p.push(format!("{n}: {what} = {x} is not finite"));
                 }
             }
-            if let (Some(lo), Some(hi)) = (min, max) {
-                if lo > hi {
-                    p.push(format!("{n}: min {lo} exceeds max {hi}"));
-                }
-            }
-            if let Some(s) = start {
-                if min.is_some_and(|lo| *s < lo) || max.is_some_and(|hi| *s > hi) {
-                    p.push(format!("{n}: start {s} outside [min, max]"));
-                }
-            }
-            if let Some(u) = unit {
-                if known_unit(u).is_none() {
-                    p.push(format!("{n}: unit {u} is not one of variables::known_unit"));
-                }
+            check_bounds(n, *start, *min, *max, p);
+            if let Some(u) = unit.filter(|u| known_unit(u).is_none()) {
+                p.push(format!("{n}: unit {u} is not one of variables::known_unit"));
             }
         }
-        VarKind::Integer { start, min, max } => {
-            if let (Some(lo), Some(hi)) = (min, max) {
-                if lo > hi {
-                    p.push(format!("{n}: min {lo} exceeds max {hi}"));
-                }
-            }
-            if let Some(s) = start {
-                if min.is_some_and(|lo| *s < lo) || max.is_some_and(|hi| *s > hi) {
-                    p.push(format!("{n}: start {s} outside [min, max]"));
-                }
-            }
-        }
+        VarKind::Integer { start, min, max } => check_bounds(n, *start, *min, *max, p),
         VarKind::Boolean { .. } | VarKind::String { .. } => {}
+    }
+}
+
+/// `min <= max`, and `min <= start <= max` where given.
+fn check_bounds<T: PartialOrd + std::fmt::Display + Copy>(
+    n: &str,
+    start: Option<T>,
+    min: Option<T>,
+    max: Option<T>,
+    p: &mut Vec<String>,
+) {
+    match (min, max) {
+        (Some(lo), Some(hi)) if lo > hi => p.push(format!("{n}: min {lo} exceeds max {hi}")),
+        _ => {}
+    }
+    let below = |s: T| min.is_some_and(|lo| s < lo);
+    let above = |s: T| max.is_some_and(|hi| s > hi);
+    if let Some(s) = start.filter(|&s| below(s) || above(s)) {
+        p.push(format!("{n}: start {s} outside [min, max]"));
     }
 }
 
