@@ -154,11 +154,11 @@ pub fn run(system: &System, options: &RunOptions, observed: &[Port], observer: &
     for inst in &mut instances {
         inst.enter_initialization_mode()?;
     }
-    propagate(system, &mut instances, &order)?;
+    propagate(system, &mut instances, &order, options.start)?;
     for inst in &mut instances {
         inst.exit_initialization_mode()?;
     }
-    propagate(system, &mut instances, &order)?;
+    propagate(system, &mut instances, &order, options.start)?;
     let mut values = Vec::with_capacity(observed.len());
     observe(system, &mut instances, observed, &mut values)?;
     observer.observe(grid[0], &values)?;
@@ -172,7 +172,7 @@ pub fn run(system: &System, options: &RunOptions, observed: &[Port], observer: &
         let record = (k + 1) % decimate == 0;
         match options.algorithm {
             Algorithm::GaussSeidel => {
-                propagate(system, &mut instances, &order)?;
+                propagate(system, &mut instances, &order, t_next)?;
                 if record {
                     observe(system, &mut instances, observed, &mut values)?;
                     observer.observe(t_next, &values)?;
@@ -223,11 +223,18 @@ fn set(system: &System, instances: &mut [Instance], port: Port, value: &Value) -
     instances[port.component].set(system.variable(port), value)
 }
 
-fn propagate(system: &System, instances: &mut [Instance], order: &[usize]) -> Result<()> {
+fn propagate(system: &System, instances: &mut [Instance], order: &[usize], t: f64) -> Result<()> {
     for &l in order {
         let link = system.links[l];
-        let v = get(system, instances, link.from)?;
-        set(system, instances, link.to, &v)?;
+        let context = || {
+            format!(
+                "propagating {} -> {} at t={t}",
+                system.port_name(link.from),
+                system.port_name(link.to)
+            )
+        };
+        let v = get(system, instances, link.from).map_err(|e| annotate(e, &context()))?;
+        set(system, instances, link.to, &v).map_err(|e| annotate(e, &context()))?;
     }
     Ok(())
 }
