@@ -98,9 +98,14 @@ impl Observer for MemoryObserver {
 /// rounded up otherwise (the last step is then shorter than `step`).
 pub fn time_grid(start: f64, stop: f64, step: f64) -> Result<Vec<f64>> {
     if !(step > 0.0 && step.is_finite()) {
-        return Err(Error::Config(format!("the step size must be a positive number, not {step}")));
+        return Err(Error::Config(format!(
+            "the step size must be a positive number, not {step}"
+        )));
     }
-    if !(stop > start) || !start.is_finite() || !stop.is_finite() {
+    if stop.partial_cmp(&start) != Some(std::cmp::Ordering::Greater)
+        || !start.is_finite()
+        || !stop.is_finite()
+    {
         return Err(Error::Config(format!(
             "the stop time ({stop}) must be after the start time ({start})"
         )));
@@ -126,7 +131,12 @@ pub fn time_grid(start: f64, stop: f64, step: f64) -> Result<Vec<f64>> {
 ///
 /// `order` defaults to [`System::propagation_order`] (Jacobi needs no order
 /// for stepping but still uses it during initialization).
-pub fn run(system: &System, options: &RunOptions, observed: &[Port], observer: &mut dyn Observer) -> Result<()> {
+pub fn run(
+    system: &System,
+    options: &RunOptions,
+    observed: &[Port],
+    observer: &mut dyn Observer,
+) -> Result<()> {
     let order = match (options.algorithm, system.propagation_order()) {
         (_, Ok(order)) => order,
         // Jacobi breaks loops while stepping, but initialization still
@@ -147,7 +157,13 @@ pub fn run(system: &System, options: &RunOptions, observed: &[Port], observer: &
         let md = c.fmu.description();
         for p in &c.parameters {
             inst.set(&md.variables[p.variable], &p.value).map_err(|e| {
-                annotate(e, &format!("setting {}.{} from {}", c.name, md.variables[p.variable].name, p.origin))
+                annotate(
+                    e,
+                    &format!(
+                        "setting {}.{} from {}",
+                        c.name, md.variables[p.variable].name, p.origin
+                    ),
+                )
             })?;
         }
     }
@@ -203,7 +219,13 @@ pub fn run(system: &System, options: &RunOptions, observed: &[Port], observer: &
 
 fn annotate(e: Error, context: &str) -> Error {
     match e {
-        Error::Fmi { instance, fmu, call, status, log } => Error::Fmi {
+        Error::Fmi {
+            instance,
+            fmu,
+            call,
+            status,
+            log,
+        } => Error::Fmi {
             instance,
             fmu,
             call: format!("{call} ({context})"),
@@ -239,7 +261,12 @@ fn propagate(system: &System, instances: &mut [Instance], order: &[usize], t: f6
     Ok(())
 }
 
-fn observe(system: &System, instances: &mut [Instance], observed: &[Port], out: &mut Vec<Value>) -> Result<()> {
+fn observe(
+    system: &System,
+    instances: &mut [Instance],
+    observed: &[Port],
+    out: &mut Vec<Value>,
+) -> Result<()> {
     out.clear();
     for &p in observed {
         out.push(get(system, instances, p)?);

@@ -67,9 +67,7 @@ impl CsvRecorder {
 
     /// Flushes the file.
     pub fn finish(mut self) -> Result<()> {
-        self.writer
-            .flush()
-            .map_err(|e| Error::io(&self.path, e))
+        self.writer.flush().map_err(|e| Error::io(&self.path, e))
     }
 }
 
@@ -78,9 +76,11 @@ impl Observer for CsvRecorder {
         self.row.clear();
         self.row.push(crate::value::format_real(time));
         self.row.extend(values.iter().map(|v| v.to_string()));
-        self.writer.write_record(&self.row).map_err(|source| Error::Csv {
-            path: self.path.clone(),
-            source,
-        })
+        self.writer
+            .write_record(&self.row)
+            .map_err(|source| Error::Csv {
+                path: self.path.clone(),
+                source,
+            })
     }
 }

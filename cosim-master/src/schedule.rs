@@ -104,7 +104,12 @@ fn find_cycle(successors: &[Vec<usize>], remaining: &[bool]) -> Vec<usize> {
     let mut cycle = path[seen_at[node]..].to_vec();
     cycle.reverse();
     // Start the report at the connection written first in the file.
-    if let Some(first) = cycle.iter().enumerate().min_by_key(|(_, c)| **c).map(|(i, _)| i) {
+    if let Some(first) = cycle
+        .iter()
+        .enumerate()
+        .min_by_key(|(_, c)| **c)
+        .map(|(i, _)| i)
+    {
         cycle.rotate_left(first);
     }
     cycle
@@ -132,10 +137,16 @@ mod tests {
     use super::*;
 
     fn port(component: usize, variable: usize) -> Port {
-        Port { component, variable }
+        Port {
+            component,
+            variable,
+        }
     }
     fn link(a: (usize, usize), b: (usize, usize)) -> Link {
-        Link { from: port(a.0, a.1), to: port(b.0, b.1) }
+        Link {
+            from: port(a.0, a.1),
+            to: port(b.0, b.1),
+        }
     }
     fn name(p: Port) -> String {
         format!("c{}.v{}", p.component, p.variable)
@@ -153,7 +164,11 @@ mod tests {
     #[test]
     fn plant_outputs_first_then_controller_output() {
         // Written in the "wrong" order on purpose: u first.
-        let links = vec![link((1, 2), (0, 0)), link((0, 1), (1, 0)), link((0, 2), (1, 1))];
+        let links = vec![
+            link((1, 2), (0, 0)),
+            link((0, 1), (1, 0)),
+            link((0, 2), (1, 1)),
+        ];
         let order = propagation_order(&links, plant_controller_deps, name).unwrap();
         assert_eq!(order, vec![1, 2, 0]);
     }
@@ -161,32 +176,57 @@ mod tests {
     #[test]
     fn independent_links_keep_file_order() {
         let links = vec![link((0, 2), (1, 1)), link((0, 1), (1, 0))];
-        assert_eq!(propagation_order(&links, |_| vec![], name).unwrap(), vec![0, 1]);
+        assert_eq!(
+            propagation_order(&links, |_| vec![], name).unwrap(),
+            vec![0, 1]
+        );
     }
 
     #[test]
     fn feedthrough_both_ways_is_an_algebraic_loop() {
         // Both components feed through: c0.v1 depends on c0.v0, c1.v1 on c1.v0.
         let links = vec![link((0, 1), (1, 0)), link((1, 1), (0, 0))];
-        let err = propagation_order(&links, |p| if p.variable == 1 { vec![0] } else { vec![] }, name)
-            .unwrap_err()
-            .to_string();
+        let err = propagation_order(
+            &links,
+            |p| if p.variable == 1 { vec![0] } else { vec![] },
+            name,
+        )
+        .unwrap_err()
+        .to_string();
         assert!(err.starts_with("algebraic loop: "), "{err}");
-        assert!(err.contains("c0.v1 -> c1.v0 -> c1.v1 -> c0.v0 -> c0.v1"), "{err}");
+        assert!(
+            err.contains("c0.v1 -> c1.v0 -> c1.v1 -> c0.v0 -> c0.v1"),
+            "{err}"
+        );
     }
 
     #[test]
     fn self_loop_is_reported() {
         let links = vec![link((0, 1), (0, 0))];
-        let err = propagation_order(&links, |_| vec![0], name).unwrap_err().to_string();
+        let err = propagation_order(&links, |_| vec![0], name)
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("c0.v1 -> c0.v0 -> c0.v1"), "{err}");
     }
 
     #[test]
     fn chain_of_three_is_ordered_along_the_feedthrough() {
         // c0 (no feedthrough) -> c1 (feedthrough) -> c2 (feedthrough) -> back to c0.
-        let links = vec![link((2, 1), (0, 0)), link((1, 1), (2, 0)), link((0, 1), (1, 0))];
-        let deps = |p: Port| if p.component > 0 && p.variable == 1 { vec![0] } else { vec![] };
-        assert_eq!(propagation_order(&links, deps, name).unwrap(), vec![2, 1, 0]);
+        let links = vec![
+            link((2, 1), (0, 0)),
+            link((1, 1), (2, 0)),
+            link((0, 1), (1, 0)),
+        ];
+        let deps = |p: Port| {
+            if p.component > 0 && p.variable == 1 {
+                vec![0]
+            } else {
+                vec![]
+            }
+        };
+        assert_eq!(
+            propagation_order(&links, deps, name).unwrap(),
+            vec![2, 1, 0]
+        );
     }
 }

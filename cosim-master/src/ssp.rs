@@ -144,7 +144,10 @@ impl SystemStructure {
                 std::io::Error::new(std::io::ErrorKind::NotFound, "no such file or folder"),
             ));
         }
-        if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("ssp")) {
+        if path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("ssp"))
+        {
             let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
             let mut zip = zip::ZipArchive::new(file).map_err(|source| Error::Zip {
                 path: path.to_path_buf(),
@@ -364,7 +367,10 @@ fn component(el: &Element, base: &Path, ssd: &Path) -> std::result::Result<Compo
                 }
                 (None, Some(values)) => {
                     let set = values.child("ParameterSet").ok_or_else(|| {
-                        format!("line {}: ParameterValues holds no ssv:ParameterSet", values.line)
+                        format!(
+                            "line {}: ParameterValues holds no ssv:ParameterSet",
+                            values.line
+                        )
                     })?;
                     parameter_set(set, prefix, &ssd_name, &mut parameters)?;
                 }

@@ -94,11 +94,9 @@ impl System {
                     &conn.end_connector,
                 )
                 .map_err(|e| match e {
-                    Error::System(m) => Error::System(format!(
-                        "{} line {}: {m}",
-                        ssp.path.display(),
-                        conn.line
-                    )),
+                    Error::System(m) => {
+                        Error::System(format!("{} line {}: {m}", ssp.path.display(), conn.line))
+                    }
                     other => other,
                 })?;
         }
@@ -116,7 +114,9 @@ impl System {
     /// Adds a component and returns its index.
     pub fn add_component(&mut self, name: &str, fmu: Fmu) -> Result<usize> {
         if self.components.iter().any(|c| c.name == name) {
-            return Err(Error::System(format!("a second component named \"{name}\"")));
+            return Err(Error::System(format!(
+                "a second component named \"{name}\""
+            )));
         }
         self.components.push(Component {
             name: name.to_string(),
@@ -135,7 +135,8 @@ impl System {
                 let hint = closest(name, self.components.iter().map(|c| c.name.as_str()))
                     .map(|s| format!("; did you mean '{s}'?"))
                     .unwrap_or_else(|| {
-                        let names: Vec<_> = self.components.iter().map(|c| c.name.as_str()).collect();
+                        let names: Vec<_> =
+                            self.components.iter().map(|c| c.name.as_str()).collect();
                         format!(" (the components are: {})", names.join(", "))
                     });
                 Error::System(format!("there is no component '{name}'{hint}"))
@@ -166,9 +167,7 @@ impl System {
     /// Resolves `component.variable` (split at the first '.').
     pub fn port_by_path(&self, path: &str) -> Result<Port> {
         let (comp, var) = path.split_once('.').ok_or_else(|| {
-            Error::Config(format!(
-                "'{path}' is not of the form component.variable"
-            ))
+            Error::Config(format!("'{path}' is not of the form component.variable"))
         })?;
         let c = self.component_index(comp)?;
         self.port(c, var)
@@ -190,7 +189,13 @@ impl System {
 
     /// Connects output `from_comp.from_var` to input `to_comp.to_var`, checking
     /// causality, type, unit and that the input has no other driver.
-    pub fn connect(&mut self, from_comp: &str, from_var: &str, to_comp: &str, to_var: &str) -> Result<()> {
+    pub fn connect(
+        &mut self,
+        from_comp: &str,
+        from_var: &str,
+        to_comp: &str,
+        to_var: &str,
+    ) -> Result<()> {
         let from_c = self.component_index(from_comp)?;
         let to_c = self.component_index(to_comp)?;
         let from = self.port(from_c, from_var)?;
@@ -213,7 +218,8 @@ impl System {
             a == b
                 || matches!(
                     (a, b),
-                    (VarType::Integer, VarType::Enumeration) | (VarType::Enumeration, VarType::Integer)
+                    (VarType::Integer, VarType::Enumeration)
+                        | (VarType::Enumeration, VarType::Integer)
                 )
         };
         if !same_kind(fv.var_type, tv.var_type) {
@@ -222,12 +228,12 @@ impl System {
                 fv.var_type, tv.var_type
             )));
         }
-        if let (Some(fu), Some(tu)) = (&fv.unit, &tv.unit) {
-            if fu != tu {
-                return Err(Error::System(format!(
-                    "connection {fname} -> {tname}: unit mismatch, {fname} is in {fu} but {tname} in {tu} (unit conversion is not supported)"
-                )));
-            }
+        if let (Some(fu), Some(tu)) = (&fv.unit, &tv.unit)
+            && fu != tu
+        {
+            return Err(Error::System(format!(
+                "connection {fname} -> {tname}: unit mismatch, {fname} is in {fu} but {tname} in {tu} (unit conversion is not supported)"
+            )));
         }
         if let Some(other) = self.links.iter().find(|l| l.to == to) {
             return Err(Error::System(format!(
@@ -239,17 +245,24 @@ impl System {
         Ok(())
     }
 
-    fn check_connector(&self, component: usize, c: &crate::ssp::Connector, ssd: &std::path::Path) -> Result<()> {
+    fn check_connector(
+        &self,
+        component: usize,
+        c: &crate::ssp::Connector,
+        ssd: &std::path::Path,
+    ) -> Result<()> {
         let at = |m: String| Error::System(format!("{} line {}: {m}", ssd.display(), c.line));
-        let port = self.port(component, &c.name).map_err(|e| at(e.to_string()))?;
+        let port = self
+            .port(component, &c.name)
+            .map_err(|e| at(e.to_string()))?;
         let v = self.variable(port);
-        if let Some(t) = c.var_type {
-            if t != v.var_type {
-                return Err(at(format!(
-                    "connector {}.{} is declared {} but the FMU's variable is {}",
-                    self.components[component].name, c.name, t, v.var_type
-                )));
-            }
+        if let Some(t) = c.var_type
+            && t != v.var_type
+        {
+            return Err(at(format!(
+                "connector {}.{} is declared {} but the FMU's variable is {}",
+                self.components[component].name, c.name, t, v.var_type
+            )));
         }
         let kind_ok = match c.kind.as_str() {
             "input" => v.causality == Causality::Input,
@@ -257,7 +270,12 @@ impl System {
             "parameter" => v.causality == Causality::Parameter,
             "calculatedParameter" => v.causality == Causality::CalculatedParameter,
             "inout" => matches!(v.causality, Causality::Input | Causality::Output),
-            other => return Err(at(format!("connector {}: unknown kind \"{other}\"", c.name))),
+            other => {
+                return Err(at(format!(
+                    "connector {}: unknown kind \"{other}\"",
+                    c.name
+                )));
+            }
         };
         if !kind_ok {
             return Err(at(format!(
@@ -274,9 +292,17 @@ impl System {
     /// Adds a value to set before initialization. The variable must be a
     /// parameter (causality parameter, variability fixed or tunable), and the
     /// value of its type (an Integer value is accepted for a Real variable).
-    pub fn bind_parameter(&mut self, component: usize, name: &str, value: Value, origin: &str) -> Result<()> {
+    pub fn bind_parameter(
+        &mut self,
+        component: usize,
+        name: &str,
+        value: Value,
+        origin: &str,
+    ) -> Result<()> {
         let at = |m: String| Error::System(format!("{origin}: {m}"));
-        let port = self.port(component, name).map_err(|e| at(format!("parameter binding: {e}")))?;
+        let port = self
+            .port(component, name)
+            .map_err(|e| at(format!("parameter binding: {e}")))?;
         let v = self.variable(port);
         let cname = &self.components[component].name;
         if !v.is_parameter() {
@@ -298,11 +324,13 @@ impl System {
                 )));
             }
         };
-        self.components[component].parameters.push(ParameterSetting {
-            variable: port.variable,
-            value,
-            origin: origin.to_string(),
-        });
+        self.components[component]
+            .parameters
+            .push(ParameterSetting {
+                variable: port.variable,
+                value,
+                origin: origin.to_string(),
+            });
         Ok(())
     }
 

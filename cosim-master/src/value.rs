@@ -58,7 +58,9 @@ impl VarType {
             VarType::Boolean => match t {
                 "true" | "1" => Ok(Value::Boolean(true)),
                 "false" | "0" => Ok(Value::Boolean(false)),
-                _ => Err(format!("'{text}' is not a Boolean (use true, false, 1 or 0)")),
+                _ => Err(format!(
+                    "'{text}' is not a Boolean (use true, false, 1 or 0)"
+                )),
             },
             VarType::String => Ok(Value::String(text.to_string())),
         }
@@ -134,7 +136,11 @@ pub fn format_real(v: f64) -> String {
         }
     } else {
         let (first, rest) = digits.split_at(1);
-        let dot = if rest.is_empty() { String::new() } else { format!(".{rest}") };
+        let dot = if rest.is_empty() {
+            String::new()
+        } else {
+            format!(".{rest}")
+        };
         let esign = if exp < 0 { '-' } else { '+' };
         format!("{sign}{first}{dot}e{esign}{:02}", exp.abs())
     }

@@ -4,8 +4,8 @@
 //! parsers in [`crate::fmi::model_description`] and [`crate::ssp`] simple
 //! and lets their error messages name the line of the offending element.
 
-use quick_xml::events::{BytesStart, Event};
 use quick_xml::Reader;
+use quick_xml::events::{BytesStart, Event};
 
 /// One XML element with its attributes and child elements (text is dropped).
 #[derive(Debug, Clone)]
@@ -41,7 +41,9 @@ impl Element {
 
     /// All children with the given local name.
     pub fn children_named<'a>(&'a self, local: &'a str) -> impl Iterator<Item = &'a Element> + 'a {
-        self.children.iter().filter(move |c| c.local_name() == local)
+        self.children
+            .iter()
+            .filter(move |c| c.local_name() == local)
     }
 
     /// Every descendant (depth first, document order) with the given local name.

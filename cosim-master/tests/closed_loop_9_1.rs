@@ -19,7 +19,11 @@ fn repo() -> PathBuf {
 }
 
 fn built(path: PathBuf) -> PathBuf {
-    assert!(path.exists(), "{} is missing: run scripts/build-fmus first", path.display());
+    assert!(
+        path.exists(),
+        "{} is missing: run scripts/build-fmus first",
+        path.display()
+    );
     path
 }
 
@@ -34,7 +38,11 @@ struct Run {
 
 impl Run {
     fn col(&self, name: &str) -> Vec<f64> {
-        let i = self.columns.iter().position(|c| c == name).unwrap_or_else(|| panic!("no column {name}"));
+        let i = self
+            .columns
+            .iter()
+            .position(|c| c == name)
+            .unwrap_or_else(|| panic!("no column {name}"));
         self.data
             .rows
             .iter()
@@ -94,7 +102,11 @@ fn initial_point_follows_spec_1() {
     assert_eq!(r.col("ctrl.Mu")[0], 1.0);
     let (f, g) = pendulum_f_g(x1, 0.0);
     let u = (25.0 * de + 0.0 - f) / g + 5.15 * s.signum() / g;
-    assert!((r.col("ctrl.u")[0] - u).abs() < 1e-12 * u.abs(), "{} vs {u}", r.col("ctrl.u")[0]);
+    assert!(
+        (r.col("ctrl.u")[0] - u).abs() < 1e-12 * u.abs(),
+        "{} vs {u}",
+        r.col("ctrl.u")[0]
+    );
 }
 
 #[test]
@@ -102,7 +114,11 @@ fn gauss_seidel_controller_sees_the_plant_of_the_same_instant() {
     let r = run("9.1-fuzzy", Algorithm::GaussSeidel);
     let (t, theta, e) = (&r.data.times, r.col("plant.theta"), r.col("ctrl.e"));
     for k in 0..t.len() {
-        assert!((e[k] - (t[k].sin() - theta[k])).abs() < 1e-15, "t = {}", t[k]);
+        assert!(
+            (e[k] - (t[k].sin() - theta[k])).abs() < 1e-15,
+            "t = {}",
+            t[k]
+        );
     }
 }
 
@@ -111,7 +127,11 @@ fn jacobi_controller_sees_the_plant_one_step_late() {
     let r = run("9.1-fuzzy", Algorithm::Jacobi);
     let (t, theta, e) = (&r.data.times, r.col("plant.theta"), r.col("ctrl.e"));
     for k in 1..t.len() {
-        assert!((e[k] - (t[k].sin() - theta[k - 1])).abs() < 1e-15, "t = {}", t[k]);
+        assert!(
+            (e[k] - (t[k].sin() - theta[k - 1])).abs() < 1e-15,
+            "t = {}",
+            t[k]
+        );
     }
 }
 
@@ -123,7 +143,10 @@ fn fuzzy_gain_takes_only_the_values_of_the_spec_table() {
     let allowed = [0.19999999999999996, 0.22, 0.24, 1.0];
     for (k, mu) in r.col("ctrl.Mu").iter().enumerate() {
         assert!(s[k].abs() <= 1.0);
-        assert!(allowed.iter().any(|a| (a - mu).abs() < 1e-12), "Mu = {mu} at k = {k}");
+        assert!(
+            allowed.iter().any(|a| (a - mu).abs() < 1e-12),
+            "Mu = {mu} at k = {k}"
+        );
     }
     // SPEC 1.4: max |s| = |s(0)| = 0.309.
     let max = s.iter().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -138,7 +161,10 @@ fn conventional_gain_is_one_and_disturbance_is_the_gaussian() {
     // SPEC 1.1: d(t) = 5 exp(-(t-5)^2 / (2 * 0.5^2)), the plant's d output at t_k.
     for (t, d) in r.data.times.iter().zip(r.col("plant.d")) {
         let expected = 5.0 * (-(t - 5.0).powi(2) / (2.0 * 0.25)).exp();
-        assert!((d - expected).abs() <= 1e-12 * expected.max(1e-300), "t = {t}: {d} vs {expected}");
+        assert!(
+            (d - expected).abs() <= 1e-12 * expected.max(1e-300),
+            "t = {t}: {d} vs {expected}"
+        );
     }
 }
 
@@ -146,17 +172,31 @@ fn conventional_gain_is_one_and_disturbance_is_the_gaussian() {
 fn guid_mismatch_is_refused_at_instantiation() {
     let dir = tempfile::tempdir().unwrap();
     let file = std::fs::File::open(fmu("InvertedPendulum")).unwrap();
-    zip::ZipArchive::new(file).unwrap().extract(dir.path()).unwrap();
+    zip::ZipArchive::new(file)
+        .unwrap()
+        .extract(dir.path())
+        .unwrap();
     let md_path = dir.path().join("modelDescription.xml");
     let md = std::fs::read_to_string(&md_path).unwrap();
     let start = md.find("guid=\"").unwrap() + 6;
     let end = start + md[start..].find('"').unwrap();
-    std::fs::write(&md_path, format!("{}{{00000000-0000-0000-0000-000000000000}}{}", &md[..start], &md[end..])).unwrap();
+    std::fs::write(
+        &md_path,
+        format!(
+            "{}{{00000000-0000-0000-0000-000000000000}}{}",
+            &md[..start],
+            &md[end..]
+        ),
+    )
+    .unwrap();
     let fmu = Fmu::load(dir.path()).unwrap();
     match fmu.instantiate("plant", LogLevel::Quiet) {
         Err(e @ Error::Fmi { .. }) => {
             let text = e.to_string();
-            assert!(text.contains("plant (InvertedPendulum): fmi2Instantiate returned NULL"), "{text}");
+            assert!(
+                text.contains("plant (InvertedPendulum): fmi2Instantiate returned NULL"),
+                "{text}"
+            );
             assert!(text.to_lowercase().contains("guid"), "{text}");
         }
         Err(other) => panic!("unexpected error {other}"),
@@ -167,23 +207,53 @@ fn guid_mismatch_is_refused_at_instantiation() {
 #[test]
 fn misspelled_variable_with_real_fmus() {
     let mut system = System::new();
-    system.add_component("plant", Fmu::load(fmu("InvertedPendulum")).unwrap()).unwrap();
-    system.add_component("ctrl", Fmu::load(fmu("FuzzyEquivalentSMC")).unwrap()).unwrap();
-    let e = system.connect("plant", "theta", "ctrl", "thetaa").unwrap_err().to_string();
-    assert_eq!(e, "component ctrl has no variable 'thetaa'; did you mean 'theta'?");
-    let e = system.connect("ctrl", "u", "plant", "d_ext").unwrap_err().to_string();
-    assert!(e.contains("unit mismatch, ctrl.u is in N but plant.d_ext in rad/s2"), "{e}");
+    system
+        .add_component("plant", Fmu::load(fmu("InvertedPendulum")).unwrap())
+        .unwrap();
+    system
+        .add_component("ctrl", Fmu::load(fmu("FuzzyEquivalentSMC")).unwrap())
+        .unwrap();
+    let e = system
+        .connect("plant", "theta", "ctrl", "thetaa")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "component ctrl has no variable 'thetaa'; did you mean 'theta'?"
+    );
+    let e = system
+        .connect("ctrl", "u", "plant", "d_ext")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("unit mismatch, ctrl.u is in N but plant.d_ext in rad/s2"),
+        "{e}"
+    );
     system.connect("ctrl", "u", "plant", "u").unwrap();
-    let e = system.connect("ctrl", "Mu", "plant", "u").unwrap_err().to_string();
-    assert!(e.contains("the input plant.u is already driven by ctrl.u"), "{e}");
-    let e = system.override_parameter("ctrl.theta=1").unwrap_err().to_string();
-    assert!(e.contains("ctrl.theta is not a parameter (causality input"), "{e}");
+    let e = system
+        .connect("ctrl", "Mu", "plant", "u")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("the input plant.u is already driven by ctrl.u"),
+        "{e}"
+    );
+    let e = system
+        .override_parameter("ctrl.theta=1")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("ctrl.theta is not a parameter (causality input"),
+        "{e}"
+    );
 }
 
 #[test]
 fn fmu_error_carries_its_log() {
     let mut system = System::new();
-    system.add_component("plant", Fmu::load(fmu("InvertedPendulum")).unwrap()).unwrap();
+    system
+        .add_component("plant", Fmu::load(fmu("InvertedPendulum")).unwrap())
+        .unwrap();
     system.override_parameter("plant.l=-1").unwrap();
     let options = RunOptions {
         start: 0.0,
@@ -193,8 +263,13 @@ fn fmu_error_carries_its_log() {
         decimate: 1,
         log_level: LogLevel::Quiet,
     };
-    let e = master::run(&system, &options, &[], &mut MemoryObserver::default()).unwrap_err().to_string();
-    assert!(e.starts_with("plant (InvertedPendulum): fmi2SetReal"), "{e}");
+    let e = master::run(&system, &options, &[], &mut MemoryObserver::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("plant (InvertedPendulum): fmi2SetReal"),
+        "{e}"
+    );
     assert!(e.contains("returned fmi2Error; the FMU logged:"), "{e}");
     assert!(e.contains("l = -1"), "{e}");
 }

@@ -11,11 +11,15 @@ const HEAD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
   xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" name="t" version="1.0">"#;
 
 fn with_system(body: &str) -> String {
-    format!("{HEAD}\n<ssd:System name=\"s\">\n{body}\n</ssd:System>\n</ssd:SystemStructureDescription>\n")
+    format!(
+        "{HEAD}\n<ssd:System name=\"s\">\n{body}\n</ssd:System>\n</ssd:SystemStructureDescription>\n"
+    )
 }
 
 fn component(inner: &str) -> String {
-    format!("<ssd:Elements><ssd:Component name=\"a\" source=\"a.fmu\">{inner}</ssd:Component></ssd:Elements>")
+    format!(
+        "<ssd:Elements><ssd:Component name=\"a\" source=\"a.fmu\">{inner}</ssd:Component></ssd:Elements>"
+    )
 }
 
 fn error_of(text: &str) -> String {
@@ -33,7 +37,11 @@ fn assert_error(text: &str, expected: &str) {
 
 #[test]
 fn a_minimal_valid_file_parses() {
-    let sys = SystemStructure::parse(&with_system(&component("")), Path::new("/x/SystemStructure.ssd")).unwrap();
+    let sys = SystemStructure::parse(
+        &with_system(&component("")),
+        Path::new("/x/SystemStructure.ssd"),
+    )
+    .unwrap();
     assert_eq!(sys.components[0].source, Path::new("/x/a.fmu"));
     assert!(sys.connections.is_empty());
     assert_eq!(sys.experiment.step_size(), Ok(None));
@@ -41,18 +49,27 @@ fn a_minimal_valid_file_parses() {
 
 #[test]
 fn not_xml() {
-    assert_error("<ssd:SystemStructureDescription name=\"t\" version=\"1.0\"><ssd:System>", "is closed");
+    assert_error(
+        "<ssd:SystemStructureDescription name=\"t\" version=\"1.0\"><ssd:System>",
+        "is closed",
+    );
 }
 
 #[test]
 fn wrong_root() {
-    assert_error("<fmiModelDescription/>", "the root element is <fmiModelDescription>, expected <ssd:SystemStructureDescription>");
+    assert_error(
+        "<fmiModelDescription/>",
+        "the root element is <fmiModelDescription>, expected <ssd:SystemStructureDescription>",
+    );
 }
 
 #[test]
 fn root_without_version() {
     let text = with_system("").replace(" version=\"1.0\"", "");
-    assert_error(&text, "line 2: <ssd:SystemStructureDescription> needs a version attribute");
+    assert_error(
+        &text,
+        "line 2: <ssd:SystemStructureDescription> needs a version attribute",
+    );
 }
 
 #[test]
@@ -63,7 +80,10 @@ fn system_without_name() {
 
 #[test]
 fn no_system() {
-    assert_error(&format!("{HEAD}</ssd:SystemStructureDescription>"), "no <ssd:System> element");
+    assert_error(
+        &format!("{HEAD}</ssd:SystemStructureDescription>"),
+        "no <ssd:System> element",
+    );
 }
 
 #[test]
@@ -72,7 +92,10 @@ fn connection_to_the_system_itself() {
         "{}<ssd:Connections><ssd:Connection startConnector=\"in\" endElement=\"a\" endConnector=\"u\"/></ssd:Connections>",
         component("")
     ));
-    assert_error(&text, "line 6: connection .in -> a.u uses a connector of the system itself");
+    assert_error(
+        &text,
+        "line 6: connection .in -> a.u uses a connector of the system itself",
+    );
     assert_error(&text, "connect the components directly");
 }
 
@@ -87,12 +110,18 @@ fn component_that_is_not_an_fmu() {
     let text = with_system(
         "<ssd:Elements><ssd:Component name=\"a\" type=\"application/x-ssp-package\" source=\"a.ssp\"/></ssd:Elements>",
     );
-    assert_error(&text, "component \"a\" has type=\"application/x-ssp-package\"; only FMUs (application/x-fmu-sharedlibrary) are supported");
+    assert_error(
+        &text,
+        "component \"a\" has type=\"application/x-ssp-package\"; only FMUs (application/x-fmu-sharedlibrary) are supported",
+    );
 }
 
 #[test]
 fn component_without_source_and_duplicate_names() {
-    assert_error(&with_system("<ssd:Elements><ssd:Component name=\"a\"/></ssd:Elements>"), "<ssd:Component> needs a source attribute");
+    assert_error(
+        &with_system("<ssd:Elements><ssd:Component name=\"a\"/></ssd:Elements>"),
+        "<ssd:Component> needs a source attribute",
+    );
     let twice = with_system(
         "<ssd:Elements><ssd:Component name=\"a\" source=\"a.fmu\"/><ssd:Component name=\"a\" source=\"b.fmu\"/></ssd:Elements>",
     );
@@ -101,20 +130,28 @@ fn component_without_source_and_duplicate_names() {
 
 #[test]
 fn component_name_with_a_dot() {
-    let text = with_system("<ssd:Elements><ssd:Component name=\"a.b\" source=\"a.fmu\"/></ssd:Elements>");
+    let text =
+        with_system("<ssd:Elements><ssd:Component name=\"a.b\" source=\"a.fmu\"/></ssd:Elements>");
     assert_error(&text, "component name \"a.b\" contains '.'");
 }
 
 #[test]
 fn connector_without_kind() {
-    let text = with_system(&component("<ssd:Connectors><ssd:Connector name=\"u\"><ssc:Real/></ssd:Connector></ssd:Connectors>"));
+    let text = with_system(&component(
+        "<ssd:Connectors><ssd:Connector name=\"u\"><ssc:Real/></ssd:Connector></ssd:Connectors>",
+    ));
     assert_error(&text, "<ssd:Connector> needs a kind attribute");
 }
 
 #[test]
 fn binding_without_values() {
-    let text = with_system(&component("<ssd:ParameterBindings><ssd:ParameterBinding/></ssd:ParameterBindings>"));
-    assert_error(&text, "a ParameterBinding needs a source attribute or inline ssd:ParameterValues");
+    let text = with_system(&component(
+        "<ssd:ParameterBindings><ssd:ParameterBinding/></ssd:ParameterBindings>",
+    ));
+    assert_error(
+        &text,
+        "a ParameterBinding needs a source attribute or inline ssd:ParameterValues",
+    );
 }
 
 fn binding(parameters: &str) -> String {
@@ -127,18 +164,39 @@ fn binding(parameters: &str) -> String {
 
 #[test]
 fn parameter_values_are_typed_and_checked() {
-    assert_error(&binding("<ssv:Parameter name=\"k\"><ssv:Real value=\"fast\"/></ssv:Parameter>"), "parameter \"k\": 'fast' is not a Real number");
-    assert_error(&binding("<ssv:Parameter name=\"n\"><ssv:Integer value=\"2.5\"/></ssv:Parameter>"), "parameter \"n\": '2.5' is not a 32-bit Integer");
-    assert_error(&binding("<ssv:Parameter name=\"b\"><ssv:Boolean value=\"yes\"/></ssv:Parameter>"), "'yes' is not a Boolean");
-    assert_error(&binding("<ssv:Parameter name=\"k\"/>"), "parameter \"k\" has no value element");
-    assert_error(&binding("<ssv:Parameter name=\"e\"><ssv:Enumeration value=\"red\"/></ssv:Parameter>"), "ssv:Enumeration values are not supported");
-    assert_error(&binding("<ssv:Parameter name=\"k\"><ssv:Real/></ssv:Parameter>"), "<ssv:Real> needs a value attribute");
+    assert_error(
+        &binding("<ssv:Parameter name=\"k\"><ssv:Real value=\"fast\"/></ssv:Parameter>"),
+        "parameter \"k\": 'fast' is not a Real number",
+    );
+    assert_error(
+        &binding("<ssv:Parameter name=\"n\"><ssv:Integer value=\"2.5\"/></ssv:Parameter>"),
+        "parameter \"n\": '2.5' is not a 32-bit Integer",
+    );
+    assert_error(
+        &binding("<ssv:Parameter name=\"b\"><ssv:Boolean value=\"yes\"/></ssv:Parameter>"),
+        "'yes' is not a Boolean",
+    );
+    assert_error(
+        &binding("<ssv:Parameter name=\"k\"/>"),
+        "parameter \"k\" has no value element",
+    );
+    assert_error(
+        &binding("<ssv:Parameter name=\"e\"><ssv:Enumeration value=\"red\"/></ssv:Parameter>"),
+        "ssv:Enumeration values are not supported",
+    );
+    assert_error(
+        &binding("<ssv:Parameter name=\"k\"><ssv:Real/></ssv:Parameter>"),
+        "<ssv:Real> needs a value attribute",
+    );
 }
 
 #[test]
 fn parameter_binding_with_prefix_and_origin() {
     let text = binding("<ssv:Parameter name=\"k\"><ssv:Real value=\"2\"/></ssv:Parameter>")
-        .replace("<ssd:ParameterBinding>", "<ssd:ParameterBinding prefix=\"gain.\">");
+        .replace(
+            "<ssd:ParameterBinding>",
+            "<ssd:ParameterBinding prefix=\"gain.\">",
+        );
     let sys = SystemStructure::parse(&text, Path::new("/x/SystemStructure.ssd")).unwrap();
     let p = &sys.components[0].parameters[0];
     assert_eq!(p.name, "gain.k");
@@ -160,13 +218,19 @@ fn external_parameter_file() {
     std::fs::write(&ssd, &text).unwrap();
     let sys = SystemStructure::load(&ssd).unwrap();
     let p = &sys.components[0].parameters[0];
-    assert_eq!((p.name.as_str(), &p.value), ("mode", &cosim_master::value::Value::Integer(2)));
+    assert_eq!(
+        (p.name.as_str(), &p.value),
+        ("mode", &cosim_master::value::Value::Integer(2))
+    );
     assert_eq!(p.origin, "p.ssv line 3");
 
     let missing = text.replace("p.ssv", "q.ssv");
     std::fs::write(&ssd, &missing).unwrap();
     let e = SystemStructure::load(&ssd).unwrap_err().to_string();
-    assert!(e.contains("cannot read parameter file") && e.contains("q.ssv"), "{e}");
+    assert!(
+        e.contains("cannot read parameter file") && e.contains("q.ssv"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -181,7 +245,10 @@ fn step_annotations_must_agree() {
         "{HEAD}<ssd:System name=\"s\"><ssd:Annotations><ssc:Annotation type=\"org.openmodelica\"><oms:Annotations xmlns:oms=\"x\"><oms:SimulationInformation><oms:FixedStepMaster description=\"oms-ma\" stepSize=\"0.002\"/></oms:SimulationInformation></oms:Annotations></ssc:Annotation></ssd:Annotations></ssd:System>\
          <ssd:DefaultExperiment startTime=\"0\" stopTime=\"1\"><ssd:Annotations><ssc:Annotation type=\"com.opensimulationplatform\"><osp:Algorithm xmlns:osp=\"y\"><osp:FixedStepAlgorithm baseStepSize=\"0.001\"/></osp:Algorithm></ssc:Annotation></ssd:Annotations></ssd:DefaultExperiment></ssd:SystemStructureDescription>"
     );
-    assert_error(&text, "the libcosim annotation says baseStepSize=0.001 but the OMSimulator annotation says stepSize=0.002");
+    assert_error(
+        &text,
+        "the libcosim annotation says baseStepSize=0.001 but the OMSimulator annotation says stepSize=0.002",
+    );
     let agree = text.replace("0.002", "0.001");
     let sys = SystemStructure::parse(&agree, Path::new("/x/SystemStructure.ssd")).unwrap();
     assert_eq!(sys.experiment.step_size(), Ok(Some(0.001)));
@@ -190,14 +257,21 @@ fn step_annotations_must_agree() {
 
 #[test]
 fn bad_stop_time() {
-    let text = format!("{HEAD}<ssd:System name=\"s\"/><ssd:DefaultExperiment stopTime=\"ten\"/></ssd:SystemStructureDescription>");
+    let text = format!(
+        "{HEAD}<ssd:System name=\"s\"/><ssd:DefaultExperiment stopTime=\"ten\"/></ssd:SystemStructureDescription>"
+    );
     assert_error(&text, "stopTime=\"ten\" is not a number");
 }
 
 #[test]
 fn missing_paths() {
-    let e = SystemStructure::load("/nonexistent/system.ssd").unwrap_err().to_string();
-    assert!(e.contains("/nonexistent/system.ssd") && e.contains("no such file"), "{e}");
+    let e = SystemStructure::load("/nonexistent/system.ssd")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("/nonexistent/system.ssd") && e.contains("no such file"),
+        "{e}"
+    );
     let dir = tempfile::tempdir().unwrap();
     let e = SystemStructure::load(dir.path()).unwrap_err().to_string();
     assert!(e.contains("the folder has no SystemStructure.ssd"), "{e}");

@@ -12,7 +12,9 @@ fn systems() -> PathBuf {
 }
 
 fn param<'a>(sys: &'a SystemStructure, comp: &str, name: &str) -> &'a Value {
-    let c = sys.component(comp).unwrap_or_else(|| panic!("no component {comp}"));
+    let c = sys
+        .component(comp)
+        .unwrap_or_else(|| panic!("no component {comp}"));
     let p: Vec<_> = c.parameters.iter().filter(|p| p.name == name).collect();
     assert_eq!(p.len(), 1, "{comp}.{name} bound {} times", p.len());
     &p[0].value
@@ -34,7 +36,10 @@ fn check_9_1(folder: &str, mode: i32) {
     assert_eq!(param(&sys, "plant", "mc"), &Value::Real(1.0));
     assert_eq!(param(&sys, "plant", "m"), &Value::Real(0.1));
     assert_eq!(param(&sys, "plant", "l"), &Value::Real(0.5));
-    assert_eq!(param(&sys, "plant", "theta0"), &Value::Real(std::f64::consts::PI / 60.0));
+    assert_eq!(
+        param(&sys, "plant", "theta0"),
+        &Value::Real(std::f64::consts::PI / 60.0)
+    );
     assert_eq!(param(&sys, "plant", "dtheta0"), &Value::Real(0.0));
     assert_eq!(param(&sys, "plant", "disturbance"), &Value::Integer(1));
     assert_eq!(param(&sys, "plant", "d_amp"), &Value::Real(5.0));
@@ -52,9 +57,21 @@ fn check_9_1(folder: &str, mode: i32) {
     let conns: Vec<_> = sys
         .connections
         .iter()
-        .map(|c| format!("{}.{}->{}.{}", c.start_element, c.start_connector, c.end_element, c.end_connector))
+        .map(|c| {
+            format!(
+                "{}.{}->{}.{}",
+                c.start_element, c.start_connector, c.end_element, c.end_connector
+            )
+        })
         .collect();
-    assert_eq!(conns, ["plant.theta->ctrl.theta", "plant.dtheta->ctrl.dtheta", "ctrl.u->plant.u"]);
+    assert_eq!(
+        conns,
+        [
+            "plant.theta->ctrl.theta",
+            "plant.dtheta->ctrl.dtheta",
+            "ctrl.u->plant.u"
+        ]
+    );
 
     // SPEC §6: H = 1 ms; SPEC §0: 10 s; both tools' annotations present and equal.
     assert_eq!(sys.experiment.start_time, Some(0.0));
@@ -79,7 +96,9 @@ fn check_9_1(folder: &str, mode: i32) {
             assert_eq!(conn.var_type, Some(VarType::Real));
         }
     }
-    check_literal_prefixes(&std::fs::read_to_string(systems().join(folder).join("SystemStructure.ssd")).unwrap());
+    check_literal_prefixes(
+        &std::fs::read_to_string(systems().join(folder).join("SystemStructure.ssd")).unwrap(),
+    );
 }
 
 /// libcosim matches element names with their prefixes, so every element must
@@ -93,7 +112,10 @@ fn check_literal_prefixes(text: &str) {
         if rest.starts_with('?') || rest.starts_with('!') || rest.starts_with('/') {
             continue;
         }
-        let name: String = rest.chars().take_while(|c| !c.is_whitespace() && *c != '>' && *c != '/').collect();
+        let name: String = rest
+            .chars()
+            .take_while(|c| !c.is_whitespace() && *c != '>' && *c != '/')
+            .collect();
         let prefix = name.split(':').next().unwrap();
         assert!(
             name.contains(':') && ["ssd", "ssc", "ssv", "osp", "oms"].contains(&prefix),
@@ -102,7 +124,10 @@ fn check_literal_prefixes(text: &str) {
         let tag_end = rest.find('>').unwrap();
         let tag = &rest[..tag_end];
         if name == "ssd:SystemStructureDescription" {
-            assert!(tag.contains(" name=\"") && tag.contains(" version=\"1.0\""), "{tag}");
+            assert!(
+                tag.contains(" name=\"") && tag.contains(" version=\"1.0\""),
+                "{tag}"
+            );
         }
         if name == "ssv:ParameterSet" {
             assert!(tag.contains(" name=\""), "{tag}");
@@ -122,9 +147,13 @@ fn check_literal_prefixes(text: &str) {
         assert!(text.contains(ns), "missing {ns}");
     }
     // OMSimulator: its annotation on ssd:System naming a fixed-step master.
-    let system_annotation = &text[text.find("<ssd:Annotations>").unwrap()..text.find("</ssd:System>").unwrap()];
+    let system_annotation =
+        &text[text.find("<ssd:Annotations>").unwrap()..text.find("</ssd:System>").unwrap()];
     assert!(system_annotation.contains("<ssc:Annotation type=\"org.openmodelica\">"));
-    assert!(system_annotation.contains("<oms:FixedStepMaster description=\"oms-ma\" stepSize=\"0.001\""));
+    assert!(
+        system_annotation
+            .contains("<oms:FixedStepMaster description=\"oms-ma\" stepSize=\"0.001\"")
+    );
     // libcosim: its annotation under ssd:DefaultExperiment.
     let experiment = &text[text.find("<ssd:DefaultExperiment").unwrap()..];
     assert!(experiment.contains("<ssc:Annotation type=\"com.opensimulationplatform\">"));
@@ -143,7 +172,8 @@ fn conventional_9_1_system() {
 
 #[test]
 fn the_two_9_1_systems_differ_only_in_mode_and_names() {
-    let read = |f: &str| std::fs::read_to_string(systems().join(f).join("SystemStructure.ssd")).unwrap();
+    let read =
+        |f: &str| std::fs::read_to_string(systems().join(f).join("SystemStructure.ssd")).unwrap();
     let fuzzy = read("9.1-fuzzy");
     let conventional = read("9.1-conventional");
     let body = |s: &str| s[s.find("<ssd:Elements>").unwrap()..].to_string();

@@ -407,9 +407,7 @@ impl RawInstance {
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> RawStatus {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: both slices have `vrs.len()` elements.
-        unsafe {
-            (self.f().get_integer)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
-        }
+        unsafe { (self.f().get_integer)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
     }
 
     /// fmi2GetBoolean.
@@ -457,9 +455,7 @@ impl RawInstance {
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> RawStatus {
         assert_eq!(vrs.len(), values.len());
         // SAFETY: both slices have `vrs.len()` elements.
-        unsafe {
-            (self.f().set_integer)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr())
-        }
+        unsafe { (self.f().set_integer)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
 
     /// fmi2SetBoolean.

@@ -130,7 +130,12 @@ impl Fmu {
         let absolute = std::path::absolute(&dir).map_err(|e| Error::io(&dir, e))?;
         url::Url::from_directory_path(&absolute)
             .map(|u| u.to_string())
-            .map_err(|()| Error::Config(format!("cannot express {} as a file URI", absolute.display())))
+            .map_err(|()| {
+                Error::Config(format!(
+                    "cannot express {} as a file URI",
+                    absolute.display()
+                ))
+            })
     }
 
     /// `fmi2GetVersion()` and `fmi2GetTypesPlatform()` as reported by the binary.
@@ -204,7 +209,12 @@ fn format_message(m: &LogMessage) -> String {
     if m.category.is_empty() {
         format!("[{}] {}", ffi::status_name(m.status), m.message)
     } else {
-        format!("[{}] {}: {}", ffi::status_name(m.status), m.category, m.message)
+        format!(
+            "[{}] {}: {}",
+            ffi::status_name(m.status),
+            m.category,
+            m.message
+        )
     }
 }
 
@@ -254,7 +264,12 @@ impl Instance {
         }
         Err(Error::Fmi {
             instance: self.name.clone(),
-            fmu: self.fmu.description().co_simulation.model_identifier.clone(),
+            fmu: self
+                .fmu
+                .description()
+                .co_simulation
+                .model_identifier
+                .clone(),
             call: call.to_string(),
             status: if status == ffi::DISCARD {
                 "fmi2Discard (the FMU could not complete the call; a fixed-step master cannot retry it)".to_string()
@@ -266,7 +281,12 @@ impl Instance {
     }
 
     /// fmi2SetupExperiment (times in seconds).
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<()> {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<()> {
         let s = self.raw.setup_experiment(tolerance, start, stop);
         self.check("fmi2SetupExperiment", s)
     }
@@ -293,7 +313,13 @@ impl Instance {
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
         let s = self.raw.do_step(t, h);
         self.check("fmi2DoStep", s).map_err(|e| match e {
-            Error::Fmi { instance, fmu, call, status, log } => Error::Fmi {
+            Error::Fmi {
+                instance,
+                fmu,
+                call,
+                status,
+                log,
+            } => Error::Fmi {
                 instance,
                 fmu,
                 call: format!("{call}(t={t}, h={h})"),
@@ -372,7 +398,10 @@ impl Instance {
             }
             (VarType::String, Value::String(v)) => {
                 let c = CString::new(v.as_str()).map_err(|_| {
-                    Error::Config(format!("{}.{}: the string contains a NUL character", self.name, var.name))
+                    Error::Config(format!(
+                        "{}.{}: the string contains a NUL character",
+                        self.name, var.name
+                    ))
                 })?;
                 let s = self.raw.set_string(&vr, &[c]);
                 self.check("fmi2SetString", s)

@@ -277,7 +277,10 @@ impl ModelDescription {
             max_output_derivative_order: match cs.attr("maxOutputDerivativeOrder") {
                 None => 0,
                 Some(v) => v.parse().map_err(|_| {
-                    format!("line {}: maxOutputDerivativeOrder=\"{v}\" is not a count", cs.line)
+                    format!(
+                        "line {}: maxOutputDerivativeOrder=\"{v}\" is not a count",
+                        cs.line
+                    )
                 })?,
             },
             can_run_asynchronuously: flag(cs, "canRunAsynchronuously")?,
@@ -470,20 +473,30 @@ fn variable(sv: &Element, type_units: &[(String, String)]) -> Result<ScalarVaria
     let var_type = VarType::from_name(type_el.local_name()).unwrap_or(VarType::Real);
     let causality = match sv.attr("causality") {
         None => Causality::Local,
-        Some(c) => Causality::parse(c)
-            .ok_or_else(|| format!("line {}: variable \"{name}\": unknown causality \"{c}\"", sv.line))?,
+        Some(c) => Causality::parse(c).ok_or_else(|| {
+            format!(
+                "line {}: variable \"{name}\": unknown causality \"{c}\"",
+                sv.line
+            )
+        })?,
     };
     let variability = match sv.attr("variability") {
         None if var_type == VarType::Real => Variability::Continuous,
         None => Variability::Discrete,
         Some(v) => Variability::parse(v).ok_or_else(|| {
-            format!("line {}: variable \"{name}\": unknown variability \"{v}\"", sv.line)
+            format!(
+                "line {}: variable \"{name}\": unknown variability \"{v}\"",
+                sv.line
+            )
         })?,
     };
     let initial = match sv.attr("initial") {
         None => None,
         Some(i) => Some(Initial::parse(i).ok_or_else(|| {
-            format!("line {}: variable \"{name}\": unknown initial \"{i}\"", sv.line)
+            format!(
+                "line {}: variable \"{name}\": unknown initial \"{i}\"",
+                sv.line
+            )
         })?),
     };
     let start = match type_el.attr("start") {
@@ -579,7 +592,10 @@ mod tests {
         assert_eq!(md.co_simulation.model_identifier, "Ctl");
         assert!(md.co_simulation.can_get_and_set_fmu_state);
         assert!(!md.co_simulation.can_interpolate_inputs);
-        assert_eq!(md.default_experiment.as_ref().unwrap().step_size, Some(0.001));
+        assert_eq!(
+            md.default_experiment.as_ref().unwrap().step_size,
+            Some(0.001)
+        );
         assert_eq!(md.variables.len(), 6);
         let theta = md.variable("theta").unwrap();
         assert_eq!(theta.unit.as_deref(), Some("rad"));
@@ -588,7 +604,10 @@ mod tests {
         assert_eq!(mode.start, Some(Value::Integer(2)));
         assert_eq!(mode.effective_initial(), Some(Initial::Exact));
         assert!(mode.is_parameter());
-        assert_eq!(md.variable("u").unwrap().effective_initial(), Some(Initial::Calculated));
+        assert_eq!(
+            md.variable("u").unwrap().effective_initial(),
+            Some(Initial::Calculated)
+        );
         assert_eq!(md.output_indices(), vec![3, 4]);
         assert_eq!(md.input_dependencies(3), vec![0, 1]);
         assert!(md.input_dependencies(4).is_empty());
@@ -603,7 +622,8 @@ mod tests {
 
     #[test]
     fn rejects_fmi1_and_model_exchange() {
-        let e = ModelDescription::parse(&MD.replace("fmiVersion=\"2.0\"", "fmiVersion=\"1.0\"")).unwrap_err();
+        let e = ModelDescription::parse(&MD.replace("fmiVersion=\"2.0\"", "fmiVersion=\"1.0\""))
+            .unwrap_err();
         assert!(e.contains("only FMI 2.0"), "{e}");
         let e = ModelDescription::parse(&MD.replace("CoSimulation", "ModelExchange")).unwrap_err();
         assert!(e.contains("not a Co-Simulation FMU"), "{e}");
