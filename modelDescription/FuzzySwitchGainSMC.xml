@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FuzzySwitchGainSMC" guid="{68ca4041-9c2c-528b-87ea-9de3b4b766f7}" description="Sliding-mode control with fuzzy switching-gain regulation for a servo (Liu Ch. 9, section 9.2)" author="fsmc-fmu project" version="1.0.0" generationTool="fmi2-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FuzzySwitchGainSMC" guid="{dd8c24a9-cc07-5098-857e-26eba653150c}" description="Sliding-mode control with fuzzy switching-gain regulation for a servo (Liu Ch. 9, section 9.2)" author="fsmc-fmu project" version="1.0.0" generationTool="fmi2-export 0.1.0" generationDateAndTime="2026-12-13T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FuzzySwitchGainSMC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">

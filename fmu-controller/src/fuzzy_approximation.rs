@@ -463,9 +463,9 @@ mod tests {
         basis_9_3().eval(&[e, de], &mut xi);
         let h = 1e-7;
         r.step(h).unwrap();
-        for k in 0..RULES {
+        for (k, xk) in xi.iter().enumerate() {
             let got = r.real(&format!("theta_f[{}]", k + 1));
-            let want = -h / 0.005 * s * xi[k];
+            let want = -h / 0.005 * s * xk;
             assert!((got - want).abs() < 1e-6 * want.abs().max(1e-12), "k = {k}: {got} vs {want}");
         }
     }

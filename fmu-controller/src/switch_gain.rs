@@ -9,13 +9,12 @@
 //! sdot_k = (s_k - s_{k-1}) / (t_k - t_{k-1}),  sdot_0 = 0   (backward difference, SPEC 2.7)
 //! ```
 
+use crate::rule_base::RuleBase;
 use crate::sign::sgn;
 use fmi2_export::{
-    Context, DefaultExperiment, Declarer, Documentation, Integer, LogLevel, Model, ModelError,
-    ModelMeta, ModelResult, Real, Resource, Store, Str,
+    Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
+    ModelResult, Real, Resource, Store, Str,
 };
-use fuzzy_logic::{Evaluator, Fis};
-use std::path::{Path, PathBuf};
 
 /// The 9.2 rule base `smc_fuzz` (SPEC 2.4), as MATLAB's `writefis` writes it.
 pub const SMC_FUZZ_FIS: &str = include_str!("../resources/smc_fuzz.fis");
@@ -29,87 +28,6 @@ const RESOURCES: &[Resource] =
 pub const MODE_CONVENTIONAL: i32 = 1;
 /// `mode`: the fuzzy switching-gain regulation.
 pub const MODE_FUZZY: i32 = 2;
-
-/// The loaded rule base with its evaluation buffers.
-#[derive(Debug)]
-struct RuleBase {
-    /// The `fis_file` value it was loaded for ("" = the bundled file).
-    source: String,
-    fis: Fis,
-    evaluator: Evaluator,
-}
-
-impl RuleBase {
-    /// Load the rule base named by `fis_file`, as the book's `readfis('smc_fuzz')`: "" is the
-    /// bundled `resources/smc_fuzz.fis` (or, without a resource folder from the host, the copy
-    /// compiled into the binary); otherwise an absolute path or one relative to `resources/`.
-    fn load(fis_file: &str, ctx: &mut dyn Context) -> ModelResult<RuleBase> {
-        let (path, text) = if fis_file.is_empty() {
-            match ctx.resource(SMC_FUZZ_FIS_NAME) {
-                Some(p) if p.is_file() => (p.display().to_string(), read(&p)?),
-                _ => {
-                    ctx.log(
-                        LogLevel::Info,
-                        crate::LOG_RULE_BASE,
-                        "no resources/smc_fuzz.fis from the host; using the copy built into the FMU",
-                    );
-                    (format!("(built-in) {SMC_FUZZ_FIS_NAME}"), SMC_FUZZ_FIS.to_string())
-                }
-            }
-        } else {
-            let p = PathBuf::from(fis_file);
-            let p = if p.is_absolute() {
-                p
-            } else {
-                ctx.resource(fis_file).ok_or_else(|| ModelError::Resource {
-                    path: fis_file.to_string(),
-                    reason: "a relative fis_file is looked up in the FMU's resources folder, but \
-                             the host gave no resource location; give an absolute path"
-                        .into(),
-                })?
-            };
-            (p.display().to_string(), read(&p)?)
-        };
-        let fis = fuzzy_logic::parse_fis(&text)
-            .map_err(|e| ModelError::Resource { path: path.clone(), reason: e.to_string() })?;
-        if fis.inputs.len() != 1 || fis.outputs.len() != 1 {
-            return Err(ModelError::Resource {
-                path,
-                reason: format!(
-                    "the rule base '{}' has {} input(s) and {} output(s); this controller needs 1 and 1 (s*sdot -> dK)",
-                    fis.name,
-                    fis.inputs.len(),
-                    fis.outputs.len()
-                ),
-            });
-        }
-        ctx.log(LogLevel::Info, crate::LOG_RULE_BASE, &format!("rule base '{}' loaded from {path}", fis.name));
-        let evaluator = Evaluator::new(&fis);
-        Ok(RuleBase { source: fis_file.to_string(), fis, evaluator })
-    }
-
-    /// dK = evalfis(x). When no rule fires the output is the middle of the output range, as
-    /// MATLAB's evalfis gives, and a warning is logged.
-    fn eval(&mut self, x: f64, t: f64, ctx: &mut dyn Context) -> ModelResult<f64> {
-        let mut out = [0.0];
-        let report = self
-            .evaluator
-            .try_eval(&self.fis, &[x], &mut out)
-            .map_err(|e| ModelError::Other(format!("rule base '{}' at t = {t} s: {e}", self.fis.name)))?;
-        if !report.any_rule_fired {
-            ctx.warn(&format!(
-                "t = {t} s: no rule of '{}' fires for s*sdot = {x}; dK set to the middle of its range ({}), as MATLAB's evalfis does",
-                self.fis.name, out[0]
-            ));
-        }
-        Ok(out[0])
-    }
-}
-
-fn read(p: &Path) -> ModelResult<String> {
-    std::fs::read_to_string(p)
-        .map_err(|e| ModelError::Resource { path: p.display().to_string(), reason: e.to_string() })
-}
 
 /// Handles to the controller's variables.
 #[derive(Copy, Clone, Debug)]
@@ -228,7 +146,9 @@ impl FuzzySwitchGainSMC {
         let wanted = &s[self.v.fis_file];
         if self.rules.as_ref().is_none_or(|r| &r.source != wanted) {
             self.rules = None;
-            self.rules = Some(RuleBase::load(wanted, ctx)?);
+            let rb = RuleBase::load(wanted, SMC_FUZZ_FIS_NAME, SMC_FUZZ_FIS, ctx)?;
+            rb.expect_shape(1, 1)?;
+            self.rules = Some(rb);
         }
         Ok(())
     }
@@ -251,7 +171,7 @@ impl FuzzySwitchGainSMC {
         // Loaded already, except after a restored state whose file did not load: say why now.
         self.load_rules(st, ctx)?;
         let dk = match self.rules.as_mut() {
-            Some(rb) => rb.eval(s * sdot, t, ctx)?,
+            Some(rb) => rb.eval1(s * sdot, "s*sdot", t, ctx)?,
             None => return Err(ModelError::Other("the rule base smc_fuzz is not loaded".into())),
         };
         let k = match p.mode {
@@ -322,8 +242,11 @@ impl Model for FuzzySwitchGainSMC {
                            difference over the 1 ms communication step, K follows the \
                            disturbance E as the book shows (K(5 s) ≈ 200); with the exact s-dot \
                            or in the continuous-time limit it does not. Compare 9.2 runs only \
-                           at the same step. The conventional law (mode 1) does not depend on \
-                           the step this way.",
+                           at the same step and coupling. <b>Jacobi coupling</b> (libcosim: one \
+                           step of delay on every connection) changes the fuzzy result \
+                           qualitatively; measured with cosim at 1 ms: K(5 s) = 135 instead of \
+                           200, tracking RMS 0.19 rad instead of 0.012 (the conventional law: \
+                           RMS 4.7e-3 instead of 5.5e-4 rad). Use Gauss-Seidel for 9.2.",
                 integration: "Kint is advanced over each communication step [t, t + h] with dK \
                               held at its value at t (Kint += h dK, which is also what RK4 gives \
                               for a held rate), matching the Integrator block fed by a signal \
