@@ -11,7 +11,7 @@
 //! - [`interface`]: a model's declarations, gathered and checked once per instance;
 //! - [`instance`]: one FMU instance, the FMI 2.0 state machine and the rules of set/get, safe;
 //! - [`fmu_state`]: versioned, checked serialization of an instance's state;
-//! - [`abi`]: the only `unsafe` code: C types (mirroring the headers, checked against `fmi-sys`), pointer handling, the
+//! - [`abi`]: the only `unsafe` code: C types (bindgen of the official headers, `fmi-sys`), pointer handling, the
 //!   host logger, and the panic trap around every entry point;
 //! - [`xml`], [`guid`], [`docs`]: `modelDescription.xml`, its GUID, and `documentation/index.html`.
 #![deny(missing_docs)]
