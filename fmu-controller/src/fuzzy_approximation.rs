@@ -12,7 +12,7 @@
 
 use crate::sign::sgn;
 use fmi2_export::{
-    Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
+    Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, RealArray, Store,
 };
 use fmu_plant::inverted_pendulum::PendulumParams;
@@ -34,7 +34,10 @@ pub const GHAT_AT_ANGLE: i32 = 2;
 /// The 25-rule product-inference basis of section 9.3 over (e, de), no offset in the
 /// denominator (SPEC 3.3).
 pub fn basis_9_3() -> BasisFunctions {
-    BasisFunctions::new(vec![book_gaussian_sets_9_3(), book_gaussian_sets_9_3()], 0.0)
+    BasisFunctions::new(
+        vec![book_gaussian_sets_9_3(), book_gaussian_sets_9_3()],
+        0.0,
+    )
 }
 
 /// Handles to the controller's variables.
@@ -87,7 +90,12 @@ impl Params {
         eta_switch_time: 1.0,
         ref_amp: 0.1,
         ref_omega: 1.0,
-        plant: PendulumParams { g: 9.8, mc: 1.0, m: 0.1, l: 0.5 },
+        plant: PendulumParams {
+            g: 9.8,
+            mc: 1.0,
+            m: 0.1,
+            l: 0.5,
+        },
         mode: MODE_FUZZY,
         ghat_mode: GHAT_AT_ERROR,
     };
@@ -101,7 +109,11 @@ impl Params {
 
     /// The switching gain eta at `t`: the book's code uses 1.0 up to 1 s and 0.1 after.
     fn eta(&self, t: f64) -> f64 {
-        if t <= self.eta_switch_time { self.eta_initial } else { self.eta_final }
+        if t <= self.eta_switch_time {
+            self.eta_initial
+        } else {
+            self.eta_final
+        }
     }
 }
 
@@ -124,16 +136,29 @@ struct Law {
 }
 
 fn invalid(name: &str, value: impl ToString, reason: &str) -> ModelError {
-    ModelError::InvalidParameter { name: name.into(), value: value.to_string(), reason: reason.into() }
+    ModelError::InvalidParameter {
+        name: name.into(),
+        value: value.to_string(),
+        reason: reason.into(),
+    }
 }
 
 impl FuzzyApproxSMC {
     fn read_parameters(&self, s: &Store) -> ModelResult<Params> {
         let v = self.v;
-        let plant = PendulumParams { g: s[v.g], mc: s[v.mc], m: s[v.m], l: s[v.l] };
+        let plant = PendulumParams {
+            g: s[v.g],
+            mc: s[v.mc],
+            m: s[v.m],
+            l: s[v.l],
+        };
         plant.check()?;
         if !(s[v.gamma] > 0.0 && s[v.gamma].is_finite()) {
-            return Err(invalid("gamma", s[v.gamma], "the adaptation constant must be finite and > 0"));
+            return Err(invalid(
+                "gamma",
+                s[v.gamma],
+                "the adaptation constant must be finite and > 0",
+            ));
         }
         for (name, r) in [
             ("n", v.n),
@@ -149,11 +174,19 @@ impl FuzzyApproxSMC {
         }
         let mode = s[v.mode];
         if mode != MODE_FUZZY && mode != MODE_TRUE_MODEL {
-            return Err(invalid("mode", mode, "1 (fuzzy approximation of f, the book) or 2 (true-model baseline)"));
+            return Err(invalid(
+                "mode",
+                mode,
+                "1 (fuzzy approximation of f, the book) or 2 (true-model baseline)",
+            ));
         }
         let ghat_mode = s[v.ghat_mode];
         if ghat_mode != GHAT_AT_ERROR && ghat_mode != GHAT_AT_ANGLE {
-            return Err(invalid("ghat_mode", ghat_mode, "1 (book: g at x1 = e) or 2 (corrected: g at theta)"));
+            return Err(invalid(
+                "ghat_mode",
+                ghat_mode,
+                "1 (book: g at x1 = e) or 2 (corrected: g at theta)",
+            ));
         }
         Ok(Params {
             n: s[v.n],
@@ -182,7 +215,11 @@ impl FuzzyApproxSMC {
             let mut xi = [0.0; RULES];
             self.basis.eval(&[e, de], &mut xi);
             let f_hat: f64 = theta_f.iter().zip(&xi).map(|(a, b)| a * b).sum();
-            let at = if p.ghat_mode == GHAT_AT_ERROR { e } else { theta };
+            let at = if p.ghat_mode == GHAT_AT_ERROR {
+                e
+            } else {
+                theta
+            };
             (f_hat, p.plant.gain(at))
         };
         let u = (-f_hat + ddr + p.n * de + p.eta(t) * sgn(s)) / g_hat;
@@ -281,7 +318,11 @@ impl Model for FuzzyApproxSMC {
 
     fn declare(d: &mut Declarer) -> Vars {
         let b = Params::BOOK;
-        let n = d.real("n").describe("sliding surface slope n in s = n e + de (book code: 25)").unit("1/s").parameter(b.n);
+        let n = d
+            .real("n")
+            .describe("sliding surface slope n in s = n e + de (book code: 25)")
+            .unit("1/s")
+            .parameter(b.n);
         let gamma = d
             .real("gamma")
             .describe("adaptation constant gamma in theta_f' = -(1/gamma) s xi (book code: 0.005)")
@@ -302,17 +343,41 @@ impl Model for FuzzyApproxSMC {
             .describe("time at which eta drops from eta_initial to eta_final (book code: 1 s)")
             .unit("s")
             .parameter(b.eta_switch_time);
-        let ref_amp = d.real("ref_amp").describe("reference amplitude (book: 0.1)").unit("rad").parameter(b.ref_amp);
+        let ref_amp = d
+            .real("ref_amp")
+            .describe("reference amplitude (book: 0.1)")
+            .unit("rad")
+            .parameter(b.ref_amp);
         let ref_omega = d
             .real("ref_omega")
             .describe("reference angular frequency (book: 1)")
             .unit("rad/s")
             .parameter(b.ref_omega);
         let p = b.plant;
-        let g = d.real("g").describe("gravity of the pendulum model for g_hat").unit("m/s2").min(0.0).parameter(p.g);
-        let mc = d.real("mc").describe("cart mass of the pendulum model").unit("kg").min(0.0).parameter(p.mc);
-        let m = d.real("m").describe("pole mass of the pendulum model").unit("kg").min(0.0).parameter(p.m);
-        let l = d.real("l").describe("pole half length of the pendulum model").unit("m").min(0.0).parameter(p.l);
+        let g = d
+            .real("g")
+            .describe("gravity of the pendulum model for g_hat")
+            .unit("m/s2")
+            .min(0.0)
+            .parameter(p.g);
+        let mc = d
+            .real("mc")
+            .describe("cart mass of the pendulum model")
+            .unit("kg")
+            .min(0.0)
+            .parameter(p.mc);
+        let m = d
+            .real("m")
+            .describe("pole mass of the pendulum model")
+            .unit("kg")
+            .min(0.0)
+            .parameter(p.m);
+        let l = d
+            .real("l")
+            .describe("pole half length of the pendulum model")
+            .unit("m")
+            .min(0.0)
+            .parameter(p.l);
         let mode = d
             .integer("mode")
             .describe("1 fuzzy approximation of f (book), 2 true f and g (extra baseline, not in the book)")
@@ -325,19 +390,47 @@ impl Model for FuzzyApproxSMC {
             .min(1)
             .max(2)
             .parameter(b.ghat_mode);
-        let theta = d.real("theta").describe("measured pole angle x1").unit("rad").input(0.0);
-        let dtheta = d.real("dtheta").describe("measured pole rate x2").unit("rad/s").input(0.0);
+        let theta = d
+            .real("theta")
+            .describe("measured pole angle x1")
+            .unit("rad")
+            .input(0.0);
+        let dtheta = d
+            .real("dtheta")
+            .describe("measured pole rate x2")
+            .unit("rad/s")
+            .input(0.0);
         let both = [theta.into(), dtheta.into()];
-        let u = d.real("u").describe("control force u").unit("N").depends_on(&both).output();
+        let u = d
+            .real("u")
+            .describe("control force u")
+            .unit("N")
+            .depends_on(&both)
+            .output();
         let f_hat = d
             .real("f_hat")
             .describe("drift estimate f_hat used by the law (mode 2: the true f)")
             .unit("rad/s2")
             .depends_on(&both)
             .output();
-        let s = d.real("s").describe("sliding variable s = n e + de").unit("rad/s").depends_on(&both).output();
-        let e = d.real("e").describe("tracking error e = r - theta").unit("rad").depends_on(&[theta.into()]).output();
-        let theta_ref = d.real("theta_ref").describe("reference angle r").unit("rad").depends_on(&[]).output();
+        let s = d
+            .real("s")
+            .describe("sliding variable s = n e + de")
+            .unit("rad/s")
+            .depends_on(&both)
+            .output();
+        let e = d
+            .real("e")
+            .describe("tracking error e = r - theta")
+            .unit("rad")
+            .depends_on(&[theta.into()])
+            .output();
+        let theta_ref = d
+            .real("theta_ref")
+            .describe("reference angle r")
+            .unit("rad")
+            .depends_on(&[])
+            .output();
         let theta_f = d
             .real_array("theta_f", RULES)
             .describe("adaptive consequent parameters of the 25 rules, rule k = 5 (l1-1) + l2")
@@ -369,7 +462,11 @@ impl Model for FuzzyApproxSMC {
     }
 
     fn new(vars: Vars, _ctx: &mut dyn Context) -> ModelResult<Self> {
-        Ok(FuzzyApproxSMC { v: vars, p: Params::BOOK, basis: basis_9_3() })
+        Ok(FuzzyApproxSMC {
+            v: vars,
+            p: Params::BOOK,
+            basis: basis_9_3(),
+        })
     }
 
     fn initialize(&mut self, t: f64, s: &mut Store, ctx: &mut dyn Context) -> ModelResult {
@@ -396,12 +493,21 @@ impl Model for FuzzyApproxSMC {
         let (theta, dtheta) = (st[v.theta], st[v.dtheta]);
         let mut x0 = [0.0; RULES];
         x0.copy_from_slice(st.reals(v.theta_f));
-        let x = rk4(|tau, _x: &[f64; RULES]| self.adaptation_rate(tau, theta, dtheta), t, x0, h, 1);
+        let x = rk4(
+            |tau, _x: &[f64; RULES]| self.adaptation_rate(tau, theta, dtheta),
+            t,
+            x0,
+            h,
+            1,
+        );
         if !x.iter().all(|z| z.is_finite()) {
             return Err(ModelError::NonFinite {
                 what: "the adaptive parameters theta_f".into(),
                 time: t + h,
-                hint: format!("check gamma = {} and the inputs theta = {theta}, dtheta = {dtheta}", self.p.gamma),
+                hint: format!(
+                    "check gamma = {} and the inputs theta = {theta}, dtheta = {dtheta}",
+                    self.p.gamma
+                ),
             });
         }
         st.reals_mut(v.theta_f).copy_from_slice(&x);
@@ -428,7 +534,9 @@ mod tests {
     fn centre_rule_weight_at_the_origin_is_the_closed_form() {
         let mut xi = [0.0; RULES];
         basis_9_3().eval(&[0.0, 0.0], &mut xi);
-        let row: f64 = (1..=5).map(|l| (-(((l - 3) as f64 * PI / 12.0) / (PI / 24.0)).powi(2)).exp()).sum();
+        let row: f64 = (1..=5)
+            .map(|l| (-(((l - 3) as f64 * PI / 12.0) / (PI / 24.0)).powi(2)).exp())
+            .sum();
         assert!((xi[12] - 1.0 / (row * row)).abs() < 1e-15, "{}", xi[12]);
         assert!((xi.iter().sum::<f64>() - 1.0).abs() < 1e-15);
     }
@@ -466,7 +574,10 @@ mod tests {
         for (k, xk) in xi.iter().enumerate() {
             let got = r.real(&format!("theta_f[{}]", k + 1));
             let want = -h / 0.005 * s * xk;
-            assert!((got - want).abs() < 1e-6 * want.abs().max(1e-12), "k = {k}: {got} vs {want}");
+            assert!(
+                (got - want).abs() < 1e-6 * want.abs().max(1e-12),
+                "k = {k}: {got} vs {want}"
+            );
         }
     }
 
@@ -480,6 +591,8 @@ mod tests {
     fn rejects_non_positive_gamma() {
         let mut r = Runner::<FuzzyApproxSMC>::new(None).unwrap();
         r.set_real("gamma", 0.0);
-        assert!(matches!(r.initialize(0.0), Err(ModelError::InvalidParameter { ref name, .. }) if name == "gamma"));
+        assert!(
+            matches!(r.initialize(0.0), Err(ModelError::InvalidParameter { ref name, .. }) if name == "gamma")
+        );
     }
 }

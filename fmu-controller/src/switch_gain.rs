@@ -12,7 +12,7 @@
 use crate::rule_base::RuleBase;
 use crate::sign::sgn;
 use fmi2_export::{
-    Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
+    Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, Resource, Store, Str,
 };
 
@@ -21,8 +21,10 @@ pub const SMC_FUZZ_FIS: &str = include_str!("../resources/smc_fuzz.fis");
 /// File name of the bundled rule base in the FMU's `resources/`.
 pub const SMC_FUZZ_FIS_NAME: &str = "smc_fuzz.fis";
 /// The files shipped in the FMU's `resources/`.
-const RESOURCES: &[Resource] =
-    &[Resource { name: SMC_FUZZ_FIS_NAME, contents: SMC_FUZZ_FIS.as_bytes() }];
+const RESOURCES: &[Resource] = &[Resource {
+    name: SMC_FUZZ_FIS_NAME,
+    contents: SMC_FUZZ_FIS.as_bytes(),
+}];
 
 /// `mode`: the conventional law, K = D + eta.
 pub const MODE_CONVENTIONAL: i32 = 1;
@@ -105,7 +107,11 @@ pub struct FuzzySwitchGainSMC {
 }
 
 fn invalid(name: &str, value: impl ToString, reason: &str) -> ModelError {
-    ModelError::InvalidParameter { name: name.into(), value: value.to_string(), reason: reason.into() }
+    ModelError::InvalidParameter {
+        name: name.into(),
+        value: value.to_string(),
+        reason: reason.into(),
+    }
 }
 
 impl FuzzySwitchGainSMC {
@@ -113,9 +119,18 @@ impl FuzzySwitchGainSMC {
         let v = self.v;
         let mode = s[v.mode];
         if mode != MODE_CONVENTIONAL && mode != MODE_FUZZY {
-            return Err(invalid("mode", mode, "1 (conventional, K = D + eta) or 2 (fuzzy K)"));
+            return Err(invalid(
+                "mode",
+                mode,
+                "1 (conventional, K = D + eta) or 2 (fuzzy K)",
+            ));
         }
-        for (name, r) in [("c", v.c), ("a", v.a), ("ref_amp", v.ref_amp), ("ref_omega", v.ref_omega)] {
+        for (name, r) in [
+            ("c", v.c),
+            ("a", v.a),
+            ("ref_amp", v.ref_amp),
+            ("ref_omega", v.ref_omega),
+        ] {
             if !s[r].is_finite() {
                 return Err(invalid(name, s[r], "must be finite"));
             }
@@ -126,7 +141,11 @@ impl FuzzySwitchGainSMC {
             }
         }
         if !(s[v.b] != 0.0 && s[v.b].is_finite()) {
-            return Err(invalid("b", s[v.b], "the input gain must be finite and non-zero"));
+            return Err(invalid(
+                "b",
+                s[v.b],
+                "the input gain must be finite and non-zero",
+            ));
         }
         Ok(Params {
             c: s[v.c],
@@ -167,12 +186,20 @@ impl FuzzySwitchGainSMC {
         // Simulink's du/dt block over the major steps: a backward difference over the last
         // communication step, 0 before the first step (SPEC 2.7).
         let h_prev = st[v.h_prev];
-        let sdot = if h_prev > 0.0 { (s - st[v.s_prev]) / h_prev } else { 0.0 };
+        let sdot = if h_prev > 0.0 {
+            (s - st[v.s_prev]) / h_prev
+        } else {
+            0.0
+        };
         // Loaded already, except after a restored state whose file did not load: say why now.
         self.load_rules(st, ctx)?;
         let dk = match self.rules.as_mut() {
             Some(rb) => rb.eval1(s * sdot, "s*sdot", t, ctx)?,
-            None => return Err(ModelError::Other("the rule base smc_fuzz is not loaded".into())),
+            None => {
+                return Err(ModelError::Other(
+                    "the rule base smc_fuzz is not loaded".into(),
+                ));
+            }
         };
         let k = match p.mode {
             MODE_FUZZY => (p.gain * st[v.k_int]).abs() + p.eta,
@@ -188,7 +215,15 @@ impl FuzzySwitchGainSMC {
                 hint: "check the inputs theta, dtheta and the communication step".into(),
             });
         }
-        Ok(Law { theta_d, e, s, sdot, dk, k, u })
+        Ok(Law {
+            theta_d,
+            e,
+            s,
+            sdot,
+            dk,
+            k,
+            u,
+        })
     }
 }
 
@@ -216,7 +251,10 @@ impl Model for FuzzySwitchGainSMC {
                 step_size: 1e-3,
                 tolerance: None,
             },
-            log_categories: &[(crate::LOG_RULE_BASE, "Loading and evaluating the fuzzy rule base")],
+            log_categories: &[(
+                crate::LOG_RULE_BASE,
+                "Loading and evaluating the fuzzy rule base",
+            )],
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
                                section 9.2 (SPEC 2)",
@@ -282,16 +320,32 @@ impl Model for FuzzySwitchGainSMC {
 
     fn declare(d: &mut Declarer) -> Vars {
         let b = Params::BOOK;
-        let c = d.real("c").describe("sliding surface slope c (book: 150)").unit("1/s").parameter(b.c);
-        let a = d.real("a").describe("nominal viscous coefficient a, f = -a dtheta (book: 25)").unit("1/s").parameter(b.a);
-        let bb = d.real("b").describe("nominal input gain b (book: 133)").parameter(b.b);
+        let c = d
+            .real("c")
+            .describe("sliding surface slope c (book: 150)")
+            .unit("1/s")
+            .parameter(b.c);
+        let a = d
+            .real("a")
+            .describe("nominal viscous coefficient a, f = -a dtheta (book: 25)")
+            .unit("1/s")
+            .parameter(b.a);
+        let bb = d
+            .real("b")
+            .describe("nominal input gain b (book: 133)")
+            .parameter(b.b);
         let d_bound = d
             .real("D")
             .describe("disturbance bound D of the conventional law K = D + eta (book: 200)")
             .unit("rad/s2")
             .min(0.0)
             .parameter(b.d_bound);
-        let eta = d.real("eta").describe("switching margin eta (book: 1)").unit("rad/s2").min(0.0).parameter(b.eta);
+        let eta = d
+            .real("eta")
+            .describe("switching margin eta (book: 1)")
+            .unit("rad/s2")
+            .min(0.0)
+            .parameter(b.eta);
         let gain = d
             .real("G")
             .describe("gain G on the integral of dK, K = |G Kint| + eta (book: 400)")
@@ -303,7 +357,11 @@ impl Model for FuzzySwitchGainSMC {
             .min(1)
             .max(2)
             .parameter(b.mode);
-        let ref_amp = d.real("ref_amp").describe("reference amplitude (book: 1)").unit("rad").parameter(b.ref_amp);
+        let ref_amp = d
+            .real("ref_amp")
+            .describe("reference amplitude (book: 1)")
+            .unit("rad")
+            .parameter(b.ref_amp);
         let ref_omega = d
             .real("ref_omega")
             .describe("reference angular frequency (book: 2 pi, i.e. 1 Hz)")
@@ -313,11 +371,28 @@ impl Model for FuzzySwitchGainSMC {
             .string("fis_file")
             .describe("rule base file; empty: the bundled resources/smc_fuzz.fis")
             .parameter("");
-        let theta = d.real("theta").describe("measured servo angle").unit("rad").input(0.0);
-        let dtheta = d.real("dtheta").describe("measured servo rate").unit("rad/s").input(0.0);
+        let theta = d
+            .real("theta")
+            .describe("measured servo angle")
+            .unit("rad")
+            .input(0.0);
+        let dtheta = d
+            .real("dtheta")
+            .describe("measured servo rate")
+            .unit("rad/s")
+            .input(0.0);
         let both = [theta.into(), dtheta.into()];
-        let u = d.real("u").describe("control input u").depends_on(&both).output();
-        let s = d.real("s").describe("sliding variable s = c e + de").unit("rad/s").depends_on(&both).output();
+        let u = d
+            .real("u")
+            .describe("control input u")
+            .depends_on(&both)
+            .output();
+        let s = d
+            .real("s")
+            .describe("sliding variable s = c e + de")
+            .unit("rad/s")
+            .depends_on(&both)
+            .output();
         let k = d
             .real("K")
             .describe("switching gain K (a state in mode 2, D + eta in mode 1)")
@@ -336,9 +411,22 @@ impl Model for FuzzySwitchGainSMC {
             .unit("1/s")
             .depends_on(&both)
             .output();
-        let e = d.real("e").describe("tracking error e = theta_d - theta").unit("rad").depends_on(&[theta.into()]).output();
-        let theta_ref = d.real("theta_ref").describe("reference angle theta_d").unit("rad").depends_on(&[]).output();
-        let k_int = d.real("Kint").describe("integral of dK (the book's Integrator block, IC 0)").local(0.0);
+        let e = d
+            .real("e")
+            .describe("tracking error e = theta_d - theta")
+            .unit("rad")
+            .depends_on(&[theta.into()])
+            .output();
+        let theta_ref = d
+            .real("theta_ref")
+            .describe("reference angle theta_d")
+            .unit("rad")
+            .depends_on(&[])
+            .output();
+        let k_int = d
+            .real("Kint")
+            .describe("integral of dK (the book's Integrator block, IC 0)")
+            .local(0.0);
         let s_prev = d
             .real("s_prev")
             .describe("s at the previous communication point (memory of the du/dt block)")
@@ -376,7 +464,11 @@ impl Model for FuzzySwitchGainSMC {
     }
 
     fn new(vars: Vars, _ctx: &mut dyn Context) -> ModelResult<Self> {
-        Ok(FuzzySwitchGainSMC { v: vars, p: Params::BOOK, rules: None })
+        Ok(FuzzySwitchGainSMC {
+            v: vars,
+            p: Params::BOOK,
+            rules: None,
+        })
     }
 
     fn initialize(&mut self, t: f64, s: &mut Store, ctx: &mut dyn Context) -> ModelResult {

@@ -5,8 +5,8 @@
 
 use fmi2_export::ModelError;
 use fmi2_export::testing::{Runner, run_loop};
-use fmu_controller::switch_gain::{SMC_FUZZ_FIS, SMC_FUZZ_FIS_NAME};
 use fmu_controller::FuzzySwitchGainSMC;
+use fmu_controller::switch_gain::{SMC_FUZZ_FIS, SMC_FUZZ_FIS_NAME};
 use fmu_plant::ServoPlant;
 use std::path::PathBuf;
 
@@ -33,11 +33,24 @@ fn simulate(mode: i32) -> Vec<Sample> {
     let mut ctrl = Runner::<FuzzySwitchGainSMC>::new(Some(resources())).unwrap();
     ctrl.set_integer("mode", mode);
     let mut out = Vec::new();
-    run_loop(&mut plant, &mut ctrl, MEASURED, ACTUATED, H, 10.0, |t, p, c| {
-        // The reference is computed here from the SPEC, not read from the controller.
-        let theta_d = (2.0 * std::f64::consts::PI * t).sin();
-        out.push(Sample { t, err: p.real("theta") - theta_d, k: c.real("K"), e_dist: p.real("E") });
-    })
+    run_loop(
+        &mut plant,
+        &mut ctrl,
+        MEASURED,
+        ACTUATED,
+        H,
+        10.0,
+        |t, p, c| {
+            // The reference is computed here from the SPEC, not read from the controller.
+            let theta_d = (2.0 * std::f64::consts::PI * t).sin();
+            out.push(Sample {
+                t,
+                err: p.real("theta") - theta_d,
+                k: c.real("K"),
+                e_dist: p.real("E"),
+            });
+        },
+    )
     .unwrap();
     out
 }
@@ -48,7 +61,10 @@ fn rms(xs: impl Iterator<Item = f64>) -> f64 {
 }
 
 fn at(samples: &[Sample], t: f64) -> Sample {
-    *samples.iter().min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs())).unwrap()
+    *samples
+        .iter()
+        .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
+        .unwrap()
 }
 
 /// SPEC 2.7, row "co-sim H = 1 ms, s-dot by backward difference": K follows E
@@ -57,7 +73,12 @@ fn at(samples: &[Sample], t: f64) -> Sample {
 fn fuzzy_gain_follows_the_disturbance_at_one_millisecond() {
     let run = simulate(2);
     let s5 = at(&run, 5.0);
-    assert!((s5.k - s5.e_dist).abs() < 5.0, "K(5) = {}, E(5) = {}", s5.k, s5.e_dist);
+    assert!(
+        (s5.k - s5.e_dist).abs() < 5.0,
+        "K(5) = {}, E(5) = {}",
+        s5.k,
+        s5.e_dist
+    );
     let late: Vec<_> = run.iter().filter(|s| s.t >= 2.0).collect();
     let k_peak = late.iter().map(|s| s.k).fold(f64::MIN, f64::max);
     assert!(k_peak < 210.0, "K peak {k_peak}");
@@ -65,7 +86,10 @@ fn fuzzy_gain_follows_the_disturbance_at_one_millisecond() {
     assert!(e_rms < 2e-2, "tracking RMS {e_rms}");
     // K comes down again once the disturbance has passed (E(9 s) ≈ 0).
     assert!(at(&run, 9.0).k < 50.0, "K(9) = {}", at(&run, 9.0).k);
-    eprintln!("9.2 fuzzy: K(5) = {:.4}, K peak = {k_peak:.4}, RMS e (t >= 2) = {e_rms:.3e}", s5.k);
+    eprintln!(
+        "9.2 fuzzy: K(5) = {:.4}, K peak = {k_peak:.4}, RMS e (t >= 2) = {e_rms:.3e}",
+        s5.k
+    );
 }
 
 /// The conventional law K = D + eta = 201 > max|E| keeps the servo on the surface.
@@ -92,14 +116,21 @@ fn sdot_is_a_backward_difference_and_kint_integrates_held_dk() {
     assert_eq!(c.real("sdot"), 0.0);
     assert_eq!(c.real("K"), 1.0);
     let dk0 = c.real("dK");
-    assert!(dk0.abs() < 1e-12, "dK(0) = {dk0}: SPEC 2.4 gives about -1.2e-17");
+    assert!(
+        dk0.abs() < 1e-12,
+        "dK(0) = {dk0}: SPEC 2.4 gives about -1.2e-17"
+    );
     c.step(H).unwrap();
     c.set_real("theta", 0.149);
     c.set_real("dtheta", -2.0);
     c.outputs().unwrap();
     let s1 = s_of(H, 0.149, -2.0);
     let sdot1 = (s1 - s0) / H;
-    assert!((c.real("sdot") - sdot1).abs() < 1e-6 * sdot1.abs(), "{} vs {sdot1}", c.real("sdot"));
+    assert!(
+        (c.real("sdot") - sdot1).abs() < 1e-6 * sdot1.abs(),
+        "{} vs {sdot1}",
+        c.real("sdot")
+    );
     assert_eq!(c.real("Kint"), H * dk0);
     // s·s-dot here is far beyond 15: dK is the saturated PB value (SPEC 2.4).
     assert!(s1 * sdot1 > 15.0 || s1 * sdot1 < -15.0, "{}", s1 * sdot1);
@@ -136,11 +167,22 @@ fn bundled_rule_base_gives_the_spec_gain_rates() {
     assert_eq!(from_file, SMC_FUZZ_FIS);
     let fis = fuzzy_logic::parse_fis(SMC_FUZZ_FIS).unwrap();
     let mut ev = fuzzy_logic::Evaluator::new(&fis);
-    for (x, want) in [(1.0, 0.0663767), (5.0, 0.2501631), (10.0, 0.7658370), (15.0, 1.2169756), (40.0, 1.2169756)] {
+    for (x, want) in [
+        (1.0, 0.0663767),
+        (5.0, 0.2501631),
+        (10.0, 0.7658370),
+        (15.0, 1.2169756),
+        (40.0, 1.2169756),
+    ] {
         for sign in [1.0, -1.0] {
             let mut out = [0.0];
             ev.try_eval(&fis, &[sign * x], &mut out).unwrap();
-            assert!((out[0] - sign * want).abs() < 5e-7, "dK({}) = {}", sign * x, out[0]);
+            assert!(
+                (out[0] - sign * want).abs() < 5e-7,
+                "dK({}) = {}",
+                sign * x,
+                out[0]
+            );
         }
     }
 }
@@ -163,7 +205,10 @@ fn bad_rule_base_fails_initialization_with_its_line_number() {
     // A missing relative file names the resources folder it looked in.
     let mut c = Runner::<FuzzySwitchGainSMC>::new(Some(resources())).unwrap();
     c.set_string("fis_file", "no_such.fis");
-    assert!(matches!(c.initialize(0.0), Err(ModelError::Resource { .. })));
+    assert!(matches!(
+        c.initialize(0.0),
+        Err(ModelError::Resource { .. })
+    ));
 }
 
 /// The locals Kint, s_prev, h_prev are the whole dynamic state: a copy of the store taken

@@ -32,20 +32,39 @@ fn simulate(mode: i32, ghat_mode: i32) -> Vec<Sample> {
     ctrl.set_integer("mode", mode);
     ctrl.set_integer("ghat_mode", ghat_mode);
     let mut out = Vec::new();
-    run_loop(&mut plant, &mut ctrl, MEASURED, ACTUATED, H, 10.0, |t, p, c| {
-        let (th, dth) = (p.real("theta"), p.real("dtheta"));
-        out.push(Sample { t, err: th - 0.1 * t.sin(), f_err: c.real("f_hat") - f_true(th, dth) });
-    })
+    run_loop(
+        &mut plant,
+        &mut ctrl,
+        MEASURED,
+        ACTUATED,
+        H,
+        10.0,
+        |t, p, c| {
+            let (th, dth) = (p.real("theta"), p.real("dtheta"));
+            out.push(Sample {
+                t,
+                err: th - 0.1 * t.sin(),
+                f_err: c.real("f_hat") - f_true(th, dth),
+            });
+        },
+    )
     .unwrap();
     out
 }
 
 fn max_abs_err(run: &[Sample], from: f64) -> f64 {
-    run.iter().filter(|s| s.t >= from).map(|s| s.err.abs()).fold(0.0, f64::max)
+    run.iter()
+        .filter(|s| s.t >= from)
+        .map(|s| s.err.abs())
+        .fold(0.0, f64::max)
 }
 
 fn rms_f_err(run: &[Sample], from: f64) -> f64 {
-    let v: Vec<f64> = run.iter().filter(|s| s.t >= from).map(|s| s.f_err).collect();
+    let v: Vec<f64> = run
+        .iter()
+        .filter(|s| s.t >= from)
+        .map(|s| s.f_err)
+        .collect();
     (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
 }
 
@@ -70,7 +89,10 @@ fn corrected_g_hat_meets_the_same_figures() {
     assert!(ef < 3e-2, "{ef}");
     assert!(rms_f_err(&fixed, 8.0) < 0.2);
     assert!((eb - ef).abs() < 0.5 * eb, "book {eb}, corrected {ef}");
-    assert!(book.iter().zip(&fixed).any(|(a, b)| a.err != b.err), "ghat_mode had no effect");
+    assert!(
+        book.iter().zip(&fixed).any(|(a, b)| a.err != b.err),
+        "ghat_mode had no effect"
+    );
 }
 
 /// The extra baseline (not in the book): the true f and g, same eta schedule. With the exact

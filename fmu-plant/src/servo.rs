@@ -8,7 +8,7 @@
 
 use crate::ode::rk4;
 use fmi2_export::{
-    Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
+    Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, Store,
 };
 
@@ -26,7 +26,11 @@ pub struct ServoParams {
 impl Default for ServoParams {
     /// The book's values: a = 25, b = 133, E = 200 exp(-(t-5)²/(2·0.5²)).
     fn default() -> Self {
-        ServoParams { a: 25.0, b: 133.0, disturbance: GaussianPulse::BOOK_9_2 }
+        ServoParams {
+            a: 25.0,
+            b: 133.0,
+            disturbance: GaussianPulse::BOOK_9_2,
+        }
     }
 }
 
@@ -51,7 +55,11 @@ pub struct GaussianPulse {
 
 impl GaussianPulse {
     /// Section 9.2's load disturbance: A = 200, c = 5 s, w = 0.5 s.
-    pub const BOOK_9_2: GaussianPulse = GaussianPulse { amplitude: 200.0, center: 5.0, width: 0.5 };
+    pub const BOOK_9_2: GaussianPulse = GaussianPulse {
+        amplitude: 200.0,
+        center: 5.0,
+        width: 0.5,
+    };
 
     /// The pulse at time `t` (s), rad/s².
     pub fn at(&self, t: f64) -> f64 {
@@ -97,23 +105,40 @@ fn invalid(name: &str, value: impl ToString, reason: &str) -> ModelError {
 impl ServoPlant {
     fn read_parameters(&mut self, s: &Store) -> ModelResult {
         let v = self.v;
-        for (name, r) in [("a", v.a), ("b", v.b), ("E_amp", v.e_amp), ("E_center", v.e_center)] {
+        for (name, r) in [
+            ("a", v.a),
+            ("b", v.b),
+            ("E_amp", v.e_amp),
+            ("E_center", v.e_center),
+        ] {
             if !s[r].is_finite() {
                 return Err(invalid(name, s[r], "must be finite"));
             }
         }
         let width = s[v.e_width];
         if !(width > 0.0 && width.is_finite()) {
-            return Err(invalid("E_width", width, "the Gaussian width must be finite and > 0 s"));
+            return Err(invalid(
+                "E_width",
+                width,
+                "the Gaussian width must be finite and > 0 s",
+            ));
         }
         let n = s[v.substeps];
         if n < 1 {
-            return Err(invalid("substeps", n, "at least 1 RK4 substep per communication step"));
+            return Err(invalid(
+                "substeps",
+                n,
+                "at least 1 RK4 substep per communication step",
+            ));
         }
         self.params = ServoParams {
             a: s[v.a],
             b: s[v.b],
-            disturbance: GaussianPulse { amplitude: s[v.e_amp], center: s[v.e_center], width },
+            disturbance: GaussianPulse {
+                amplitude: s[v.e_amp],
+                center: s[v.e_center],
+                width,
+            },
         };
         self.substeps = n as u32;
         Ok(())
@@ -199,10 +224,16 @@ impl Model for ServoPlant {
             .unit("s")
             .min(0.0)
             .parameter(p.disturbance.width);
-        let theta0 =
-            d.real("theta0").describe("initial angle theta(0) (book: 0.15)").unit("rad").parameter(0.15);
-        let dtheta0 =
-            d.real("dtheta0").describe("initial rate theta'(0) (book: 0)").unit("rad/s").parameter(0.0);
+        let theta0 = d
+            .real("theta0")
+            .describe("initial angle theta(0) (book: 0.15)")
+            .unit("rad")
+            .parameter(0.15);
+        let dtheta0 = d
+            .real("dtheta0")
+            .describe("initial rate theta'(0) (book: 0)")
+            .unit("rad/s")
+            .parameter(0.0);
         let substeps = d
             .integer("substeps")
             .describe("RK4 substeps per communication step")
@@ -251,7 +282,11 @@ impl Model for ServoPlant {
     }
 
     fn new(vars: Vars, _ctx: &mut dyn Context) -> ModelResult<Self> {
-        Ok(ServoPlant { v: vars, params: ServoParams::default(), substeps: 10 })
+        Ok(ServoPlant {
+            v: vars,
+            params: ServoParams::default(),
+            substeps: 10,
+        })
     }
 
     fn initialize(&mut self, t: f64, s: &mut Store, ctx: &mut dyn Context) -> ModelResult {
@@ -317,8 +352,16 @@ mod tests {
         let t: f64 = 0.2;
         let dtheta = 2.0 * (-25.0 * t).exp();
         let theta = 0.15 + 2.0 * (1.0 - (-25.0 * t).exp()) / 25.0;
-        assert!((r.real("dtheta") - dtheta).abs() < 1e-9, "{}", r.real("dtheta"));
-        assert!((r.real("theta") - theta).abs() < 1e-9, "{}", r.real("theta"));
+        assert!(
+            (r.real("dtheta") - dtheta).abs() < 1e-9,
+            "{}",
+            r.real("dtheta")
+        );
+        assert!(
+            (r.real("theta") - theta).abs() < 1e-9,
+            "{}",
+            r.real("theta")
+        );
     }
 
     /// A constant input u from rest: theta' -> b u / a (1 - exp(-a t)).
@@ -332,7 +375,11 @@ mod tests {
             r.step(1e-3).unwrap();
         }
         let expected = 133.0 * 0.5 / 25.0 * (1.0 - (-25.0f64 * 0.1).exp());
-        assert!((r.real("dtheta") - expected).abs() < 1e-9, "{}", r.real("dtheta"));
+        assert!(
+            (r.real("dtheta") - expected).abs() < 1e-9,
+            "{}",
+            r.real("dtheta")
+        );
     }
 
     /// E(5 s) is the peak 200, and E(5 ± 0.5 s) = 200 exp(-1/2).
@@ -365,7 +412,11 @@ mod tests {
             r.step(1e-3).unwrap();
         }
         let area = 200.0 * 0.5 * (2.0 * std::f64::consts::PI).sqrt();
-        assert!((r.real("dtheta") - area).abs() < 1e-6, "{}", r.real("dtheta"));
+        assert!(
+            (r.real("dtheta") - area).abs() < 1e-6,
+            "{}",
+            r.real("dtheta")
+        );
     }
 
     #[test]
