@@ -18,6 +18,7 @@ use fmi2_export::ModelResult;
 use fmi2_export::testing::{Runner, run_loop};
 use fmu_controller::FuzzyFrictionCompensation;
 use fmu_plant::TwoLinkManipulator;
+use std::sync::OnceLock;
 
 /// The systems' communication step (systems/9.4-*), s: stable in both couplings.
 const STEP: f64 = 2.5e-4;
@@ -30,7 +31,7 @@ const MEASURED: &[(&str, &str)] = &[("q1", "q1"), ("dq1", "dq1"), ("q2", "q2"), 
 const ACTUATED: &[(&str, &str)] = &[("tau1", "tau1"), ("tau2", "tau2")];
 
 /// Figures of one run, computed from the plant's states and the analytic reference.
-#[derive(Debug, Default)]
+#[derive(Debug, Default, Clone)]
 struct Figures {
     /// max |q_i - 0.3 sin t| over t >= 2 s, rad.
     max_error: [f64; 2],
@@ -73,9 +74,15 @@ impl Accumulator {
 }
 
 fn runners(mode: i32) -> (Runner<TwoLinkManipulator>, Runner<FuzzyFrictionCompensation>) {
-    let plant = Runner::<TwoLinkManipulator>::new(None).unwrap();
+    runners_with(mode, 0)
+}
+
+fn runners_with(mode: i32, physical: i32) -> (Runner<TwoLinkManipulator>, Runner<FuzzyFrictionCompensation>) {
+    let mut plant = Runner::<TwoLinkManipulator>::new(None).unwrap();
+    plant.set_integer("physical", physical);
     let mut ctrl = Runner::<FuzzyFrictionCompensation>::new(None).unwrap();
     ctrl.set_integer("mode", mode);
+    ctrl.set_integer("physical", physical);
     (plant, ctrl)
 }
 
@@ -91,7 +98,11 @@ fn sample(acc: &mut Accumulator, t: f64, p: &Runner<TwoLinkManipulator>, c: &Run
 
 /// Gauss-Seidel, plant first (SPEC 6): `testing::run_loop`.
 fn gauss_seidel(mode: i32, h: f64) -> ModelResult<Figures> {
-    let (mut plant, mut ctrl) = runners(mode);
+    gauss_seidel_with(mode, 0, h)
+}
+
+fn gauss_seidel_with(mode: i32, physical: i32, h: f64) -> ModelResult<Figures> {
+    let (mut plant, mut ctrl) = runners_with(mode, physical);
     let mut acc = Accumulator::default();
     run_loop(&mut plant, &mut ctrl, MEASURED, ACTUATED, h, STOP, |t, p, c| sample(&mut acc, t, p, c))?;
     Ok(acc.finish())
@@ -147,9 +158,15 @@ fn assert_unstable(run: ModelResult<Figures>, what: &str) {
     }
 }
 
+/// The fuzzy loop at the systems' step, Gauss-Seidel: run once, shared by the tests.
+fn fuzzy_at_systems_step() -> Figures {
+    static FIG: OnceLock<Figures> = OnceLock::new();
+    FIG.get_or_init(|| gauss_seidel(2, STEP).unwrap()).clone()
+}
+
 #[test]
 fn fuzzy_compensation_tracks_both_joints_within_2e_2_rad_after_2_s() {
-    let fig = gauss_seidel(2, STEP).unwrap();
+    let fig = fuzzy_at_systems_step();
     println!("9.4 fuzzy, Gauss-Seidel 0.25 ms: {fig:?}");
     for j in 0..2 {
         assert!(fig.max_error[j] < 2e-2, "joint {}: max error {}", j + 1, fig.max_error[j]);
@@ -158,7 +175,7 @@ fn fuzzy_compensation_tracks_both_joints_within_2e_2_rad_after_2_s() {
 
 #[test]
 fn fuzzy_friction_estimate_has_rms_error_below_2_5_after_8_s() {
-    let fig = gauss_seidel(2, STEP).unwrap();
+    let fig = fuzzy_at_systems_step();
     for j in 0..2 {
         assert!(
             fig.rms_friction_error[j] < 2.5,
@@ -171,7 +188,7 @@ fn fuzzy_friction_estimate_has_rms_error_below_2_5_after_8_s() {
 
 #[test]
 fn fuzzy_compensation_tracks_at_least_ten_times_better_than_the_uncompensated_baseline() {
-    let fuzzy = gauss_seidel(2, STEP).unwrap();
+    let fuzzy = fuzzy_at_systems_step();
     let base = gauss_seidel(1, STEP).unwrap();
     println!("9.4 uncompensated baseline, Gauss-Seidel 0.25 ms: {base:?}");
     for j in 0..2 {
@@ -206,4 +223,11 @@ fn gauss_seidel_at_one_millisecond_is_unstable() {
 #[test]
 fn jacobi_coupling_at_half_a_millisecond_is_unstable() {
     assert_unstable(jacobi(2, SPEC_STEP), "fuzzy, Jacobi 0.5 ms");
+}
+
+/// With the textbook C and G (physical = 1, gravity 9.8) in BOTH plant and controller the
+/// model terms still cancel, so the acceptance figures hold as well.
+#[test]
+fn physical_model_in_plant_and_controller_meets_the_figures() {
+    assert_acceptance(&gauss_seidel_with(2, 1, STEP).unwrap(), "fuzzy, physical = 1, Gauss-Seidel 0.25 ms");
 }

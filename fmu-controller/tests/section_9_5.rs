@@ -13,6 +13,7 @@
 use fmi2_export::testing::{Runner, run_loop};
 use fmu_controller::SwitchingFuzzySMC;
 use fmu_plant::InvertedPendulum;
+use std::sync::{Arc, OnceLock};
 
 /// The systems' communication step (systems/9.5-*), s.
 const STEP: f64 = 1e-3;
@@ -73,8 +74,10 @@ impl Trace {
     }
 }
 
-fn run(mode: i32) -> Trace {
-    run_at(mode, STEP)
+/// The run of `mode` (1 or 2) at the systems' step: computed once, shared by the tests.
+fn run(mode: i32) -> Arc<Trace> {
+    static RUNS: [OnceLock<Arc<Trace>>; 2] = [OnceLock::new(), OnceLock::new()];
+    RUNS[(mode - 1) as usize].get_or_init(|| Arc::new(run_at(mode, STEP))).clone()
 }
 
 fn run_at(mode: i32, step: f64) -> Trace {
@@ -154,7 +157,7 @@ fn oscillation(tr: &Trace) -> (f64, f64, [f64; 3], f64) {
 #[test]
 fn fuzzy_loop_oscillates_undamped_between_sqrt_75_and_sqrt_150_rad_per_s() {
     for step in [STEP, 1e-4] {
-        let tr = run_at(2, step);
+        let tr = if step == STEP { run(2) } else { Arc::new(run_at(2, step)) };
         let (w_s, w_h, [a_early, a_mid, a_late], h_dev) = oscillation(&tr);
         println!(
             "9.5 oscillation at step {step} s: s at {w_s:.2} rad/s ({:.3} Hz), h at {w_h:.2} \
