@@ -15,7 +15,7 @@
 
 use crate::sign::sgn;
 use fmi2_export::{
-    Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
+    Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, RealArray, Store,
 };
 use fmu_plant::ode::rk4;
@@ -51,7 +51,12 @@ pub struct Gains {
 
 impl Default for Gains {
     fn default() -> Self {
-        Gains { lambda: [10.0, 10.0], kd: [20.0, 20.0], w: [1.5, 1.5], gamma: [1e-4, 1e-4] }
+        Gains {
+            lambda: [10.0, 10.0],
+            kd: [20.0, 20.0],
+            w: [1.5, 1.5],
+            gamma: [1e-4, 1e-4],
+        }
     }
 }
 
@@ -165,15 +170,30 @@ impl FuzzyFrictionCompensation {
         }
         for (name, x) in [("gamma1", gains.gamma[0]), ("gamma2", gains.gamma[1])] {
             if !(x > 0.0 && x.is_finite()) {
-                return Err(bad(name, x, "Gamma must be finite and > 0 (the adaptation rate is 1/Gamma)"));
+                return Err(bad(
+                    name,
+                    x,
+                    "Gamma must be finite and > 0 (the adaptation rate is 1/Gamma)",
+                ));
             }
         }
-        let reference = SineReference { amplitude: s[v.amplitude], omega: s[v.omega] };
+        let reference = SineReference {
+            amplitude: s[v.amplitude],
+            omega: s[v.omega],
+        };
         if !(reference.amplitude.is_finite() && reference.omega.is_finite()) {
-            return Err(bad("amplitude", reference.amplitude, "the reference must be finite"));
+            return Err(bad(
+                "amplitude",
+                reference.amplitude,
+                "the reference must be finite",
+            ));
         }
         if !s[v.theta0].is_finite() {
-            return Err(bad("theta0", s[v.theta0], "the initial parameters must be finite"));
+            return Err(bad(
+                "theta0",
+                s[v.theta0],
+                "the initial parameters must be finite",
+            ));
         }
         let mode = match s[v.mode] {
             1 => Mode::Uncompensated,
@@ -296,19 +316,67 @@ impl Model for FuzzyFrictionCompensation {
     fn declare(d: &mut Declarer) -> Vars {
         let gains = Gains::default();
         let p = ManipulatorParams::default();
-        let amplitude =
-            d.real("amplitude").describe("reference amplitude A of q_d = A sin(w t) (book: 0.3)").unit("rad").parameter(0.3);
-        let omega =
-            d.real("omega").describe("reference angular frequency w (book: 1)").unit("rad/s").parameter(1.0);
-        let lambda1 = d.real("lambda1").describe("sliding slope Lambda of joint 1 (book: 10)").unit("1/s").min(0.0).parameter(gains.lambda[0]);
-        let lambda2 = d.real("lambda2").describe("sliding slope Lambda of joint 2 (book: 10)").unit("1/s").min(0.0).parameter(gains.lambda[1]);
-        let kd1 = d.real("kd1").describe("damping gain K_D of joint 1 (book: 20)").unit("N.m.s/rad").min(0.0).parameter(gains.kd[0]);
-        let kd2 = d.real("kd2").describe("damping gain K_D of joint 2 (book: 20)").unit("N.m.s/rad").min(0.0).parameter(gains.kd[1]);
-        let w1 = d.real("w1").describe("switching gain W of joint 1 (book code: 1.5; text: 2)").unit("N.m").min(0.0).parameter(gains.w[0]);
-        let w2 = d.real("w2").describe("switching gain W of joint 2 (book code: 1.5; text: 2)").unit("N.m").min(0.0).parameter(gains.w[1]);
-        let gamma1 = d.real("gamma1").describe("adaptation constant Gamma of joint 1, rate 1/Gamma (book: 1e-4)").min(0.0).parameter(gains.gamma[0]);
-        let gamma2 = d.real("gamma2").describe("adaptation constant Gamma of joint 2, rate 1/Gamma (book: 1e-4)").min(0.0).parameter(gains.gamma[1]);
-        let theta0 = d.real("theta0").describe("initial value of every adaptive parameter (book: 0.1)").unit("N.m").parameter(0.1);
+        let amplitude = d
+            .real("amplitude")
+            .describe("reference amplitude A of q_d = A sin(w t) (book: 0.3)")
+            .unit("rad")
+            .parameter(0.3);
+        let omega = d
+            .real("omega")
+            .describe("reference angular frequency w (book: 1)")
+            .unit("rad/s")
+            .parameter(1.0);
+        let lambda1 = d
+            .real("lambda1")
+            .describe("sliding slope Lambda of joint 1 (book: 10)")
+            .unit("1/s")
+            .min(0.0)
+            .parameter(gains.lambda[0]);
+        let lambda2 = d
+            .real("lambda2")
+            .describe("sliding slope Lambda of joint 2 (book: 10)")
+            .unit("1/s")
+            .min(0.0)
+            .parameter(gains.lambda[1]);
+        let kd1 = d
+            .real("kd1")
+            .describe("damping gain K_D of joint 1 (book: 20)")
+            .unit("N.m.s/rad")
+            .min(0.0)
+            .parameter(gains.kd[0]);
+        let kd2 = d
+            .real("kd2")
+            .describe("damping gain K_D of joint 2 (book: 20)")
+            .unit("N.m.s/rad")
+            .min(0.0)
+            .parameter(gains.kd[1]);
+        let w1 = d
+            .real("w1")
+            .describe("switching gain W of joint 1 (book code: 1.5; text: 2)")
+            .unit("N.m")
+            .min(0.0)
+            .parameter(gains.w[0]);
+        let w2 = d
+            .real("w2")
+            .describe("switching gain W of joint 2 (book code: 1.5; text: 2)")
+            .unit("N.m")
+            .min(0.0)
+            .parameter(gains.w[1]);
+        let gamma1 = d
+            .real("gamma1")
+            .describe("adaptation constant Gamma of joint 1, rate 1/Gamma (book: 1e-4)")
+            .min(0.0)
+            .parameter(gains.gamma[0]);
+        let gamma2 = d
+            .real("gamma2")
+            .describe("adaptation constant Gamma of joint 2, rate 1/Gamma (book: 1e-4)")
+            .min(0.0)
+            .parameter(gains.gamma[1]);
+        let theta0 = d
+            .real("theta0")
+            .describe("initial value of every adaptive parameter (book: 0.1)")
+            .unit("N.m")
+            .parameter(0.1);
         let mode = d
             .integer("mode")
             .describe("2: adaptive fuzzy friction compensation (book); 1: labelled baseline without compensation (F_hat = 0)")
@@ -321,18 +389,69 @@ impl Model for FuzzyFrictionCompensation {
             .min(0)
             .max(1)
             .parameter(0);
-        let r1 = d.real("r1").describe("length of link 1 in the controller's model").unit("m").min(0.0).parameter(p.r1);
-        let r2 = d.real("r2").describe("length of link 2 in the controller's model").unit("m").min(0.0).parameter(p.r2);
-        let m1 = d.real("m1").describe("mass of link 1 in the controller's model").unit("kg").min(0.0).parameter(p.m1);
-        let m2 = d.real("m2").describe("mass of link 2 in the controller's model").unit("kg").min(0.0).parameter(p.m2);
-        let g = d.real("g").describe("gravity in the controller's model (physical = 1 only)").unit("m/s2").min(0.0).parameter(p.g);
-        let q1 = d.real("q1").describe("measured angle of joint 1").unit("rad").input(0.0);
-        let dq1 = d.real("dq1").describe("measured rate of joint 1").unit("rad/s").input(0.0);
-        let q2 = d.real("q2").describe("measured angle of joint 2").unit("rad").input(0.0);
-        let dq2 = d.real("dq2").describe("measured rate of joint 2").unit("rad/s").input(0.0);
+        let r1 = d
+            .real("r1")
+            .describe("length of link 1 in the controller's model")
+            .unit("m")
+            .min(0.0)
+            .parameter(p.r1);
+        let r2 = d
+            .real("r2")
+            .describe("length of link 2 in the controller's model")
+            .unit("m")
+            .min(0.0)
+            .parameter(p.r2);
+        let m1 = d
+            .real("m1")
+            .describe("mass of link 1 in the controller's model")
+            .unit("kg")
+            .min(0.0)
+            .parameter(p.m1);
+        let m2 = d
+            .real("m2")
+            .describe("mass of link 2 in the controller's model")
+            .unit("kg")
+            .min(0.0)
+            .parameter(p.m2);
+        let g = d
+            .real("g")
+            .describe("gravity in the controller's model (physical = 1 only)")
+            .unit("m/s2")
+            .min(0.0)
+            .parameter(p.g);
+        let q1 = d
+            .real("q1")
+            .describe("measured angle of joint 1")
+            .unit("rad")
+            .input(0.0);
+        let dq1 = d
+            .real("dq1")
+            .describe("measured rate of joint 1")
+            .unit("rad/s")
+            .input(0.0);
+        let q2 = d
+            .real("q2")
+            .describe("measured angle of joint 2")
+            .unit("rad")
+            .input(0.0);
+        let dq2 = d
+            .real("dq2")
+            .describe("measured rate of joint 2")
+            .unit("rad/s")
+            .input(0.0);
         let all = [q1.into(), dq1.into(), q2.into(), dq2.into()];
-        let tau1 = d.real("tau1").describe("torque on joint 1").unit("N.m").depends_on(&all).output();
-        let tau2 = d.real("tau2").describe("torque on joint 2").unit("N.m").depends_on(&all).output();
+        let tau1 = d
+            .real("tau1")
+            .describe("torque on joint 1")
+            .unit("N.m")
+            .depends_on(&all)
+            .output();
+        let tau2 = d
+            .real("tau2")
+            .describe("torque on joint 2")
+            .unit("N.m")
+            .depends_on(&all)
+            .output();
         let f1_hat = d
             .real("F1_hat")
             .describe("fuzzy friction estimate of joint 1, theta1^T xi(dq1)")
@@ -345,9 +464,24 @@ impl Model for FuzzyFrictionCompensation {
             .unit("N.m")
             .depends_on(&[dq2.into()])
             .output();
-        let q_ref = d.real("q_ref").describe("reference angle q_d of both joints").unit("rad").depends_on(&[]).output();
-        let e1 = d.real("e1").describe("tracking error q1 - q_d").unit("rad").depends_on(&[q1.into()]).output();
-        let e2 = d.real("e2").describe("tracking error q2 - q_d").unit("rad").depends_on(&[q2.into()]).output();
+        let q_ref = d
+            .real("q_ref")
+            .describe("reference angle q_d of both joints")
+            .unit("rad")
+            .depends_on(&[])
+            .output();
+        let e1 = d
+            .real("e1")
+            .describe("tracking error q1 - q_d")
+            .unit("rad")
+            .depends_on(&[q1.into()])
+            .output();
+        let e2 = d
+            .real("e2")
+            .describe("tracking error q2 - q_d")
+            .unit("rad")
+            .depends_on(&[q2.into()])
+            .output();
         let s1 = d
             .real("s1")
             .describe("sliding variable of joint 1, e1' + lambda1 e1")
@@ -412,7 +546,10 @@ impl Model for FuzzyFrictionCompensation {
             v: vars,
             model: ManipulatorParams::default(),
             gains: Gains::default(),
-            reference: SineReference { amplitude: 0.3, omega: 1.0 },
+            reference: SineReference {
+                amplitude: 0.3,
+                omega: 1.0,
+            },
             mode: Mode::Fuzzy,
             basis: BasisFunctions::new(vec![book_gaussian_sets_9_3()], 0.001),
         })
@@ -486,7 +623,12 @@ impl Model for FuzzyFrictionCompensation {
                 let mut rate = [0.0; 2 * RULES];
                 for j in 0..2 {
                     let sj = sliding(g.lambda[j], q[j], dq[j], qd, dqd);
-                    adaptive_rate(&xi[j], -1.0 / g.gamma[j], sj, &mut rate[j * RULES..(j + 1) * RULES]);
+                    adaptive_rate(
+                        &xi[j],
+                        -1.0 / g.gamma[j],
+                        sj,
+                        &mut rate[j * RULES..(j + 1) * RULES],
+                    );
                 }
                 rate
             },
@@ -547,8 +689,16 @@ mod tests {
         assert!((r.real("F1_hat") - f_hat).abs() < 1e-15);
         let expected1 = (5.86 + 2.16) * 3.0 + 3.7 + f_hat + 20.0 * 0.3 + 1.5;
         let expected2 = (2.16 + 0.96) * 3.0 + 1.2 + f_hat + 20.0 * 0.3 + 1.5;
-        assert!((r.real("tau1") - expected1).abs() < 1e-12, "{}", r.real("tau1"));
-        assert!((r.real("tau2") - expected2).abs() < 1e-12, "{}", r.real("tau2"));
+        assert!(
+            (r.real("tau1") - expected1).abs() < 1e-12,
+            "{}",
+            r.real("tau1")
+        );
+        assert!(
+            (r.real("tau2") - expected2).abs() < 1e-12,
+            "{}",
+            r.real("tau2")
+        );
         assert!((r.real("s1") + 0.3).abs() < 1e-15);
     }
 
@@ -564,7 +714,10 @@ mod tests {
         r.step(h).unwrap();
         let expected = 0.1 + 1e4 * (0.3 * h.sin() + 3.0 * (1.0 - h.cos())) * xi[2];
         let got = r.real("theta1[3]");
-        assert!((got - expected).abs() < 1e-9 * expected.abs(), "{got} vs {expected}");
+        assert!(
+            (got - expected).abs() < 1e-9 * expected.abs(),
+            "{got} vs {expected}"
+        );
     }
 
     #[test]
@@ -581,6 +734,8 @@ mod tests {
     fn rejects_a_zero_gamma() {
         let mut r = Runner::<FuzzyFrictionCompensation>::new(None).unwrap();
         r.set_real("gamma2", 0.0);
-        assert!(matches!(r.initialize(0.0), Err(ModelError::InvalidParameter { name, .. }) if name == "gamma2"));
+        assert!(
+            matches!(r.initialize(0.0), Err(ModelError::InvalidParameter { name, .. }) if name == "gamma2")
+        );
     }
 }

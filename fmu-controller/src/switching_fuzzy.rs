@@ -14,7 +14,7 @@
 
 use crate::sign::sgn;
 use fmi2_export::{
-    Boolean, Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError,
+    Boolean, Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError,
     ModelMeta, ModelResult, Real, RealArray, Store,
 };
 use fmu_plant::inverted_pendulum::PendulumParams;
@@ -47,7 +47,11 @@ pub struct Gains {
 
 impl Default for Gains {
     fn default() -> Self {
-        Gains { k1: 30.0, gamma: 150.0, xite: 10.01 }
+        Gains {
+            k1: 30.0,
+            gamma: 150.0,
+            xite: 10.01,
+        }
     }
 }
 
@@ -111,20 +115,37 @@ pub struct SwitchingFuzzySMC {
 impl SwitchingFuzzySMC {
     fn read_parameters(&mut self, s: &Store) -> ModelResult {
         let v = self.v;
-        let plant = PendulumParams { g: s[v.g], mc: s[v.mc], m: s[v.m], l: s[v.l] };
+        let plant = PendulumParams {
+            g: s[v.g],
+            mc: s[v.mc],
+            m: s[v.m],
+            l: s[v.l],
+        };
         plant.check()?;
-        let gains = Gains { k1: s[v.k1], gamma: s[v.gamma], xite: s[v.xite] };
+        let gains = Gains {
+            k1: s[v.k1],
+            gamma: s[v.gamma],
+            xite: s[v.xite],
+        };
         let bad = |name: &str, x: f64, reason: &str| ModelError::InvalidParameter {
             name: name.into(),
             value: x.to_string(),
             reason: reason.into(),
         };
-        for (name, x) in [("k1", gains.k1), ("gamma", gains.gamma), ("xite", gains.xite)] {
+        for (name, x) in [
+            ("k1", gains.k1),
+            ("gamma", gains.gamma),
+            ("xite", gains.xite),
+        ] {
             if !(x >= 0.0 && x.is_finite()) {
                 return Err(bad(name, x, "must be finite and >= 0"));
             }
         }
-        for (name, x) in [("amplitude", s[v.amplitude]), ("omega", s[v.omega]), ("theta_h0", s[v.theta_h0])] {
+        for (name, x) in [
+            ("amplitude", s[v.amplitude]),
+            ("omega", s[v.omega]),
+            ("theta_h0", s[v.theta_h0]),
+        ] {
             if !x.is_finite() {
                 return Err(bad(name, x, "must be finite"));
             }
@@ -144,7 +165,10 @@ impl SwitchingFuzzySMC {
         };
         self.plant = plant;
         self.gains = gains;
-        self.reference = SineReference { amplitude: s[v.amplitude], omega: s[v.omega] };
+        self.reference = SineReference {
+            amplitude: s[v.amplitude],
+            omega: s[v.omega],
+        };
         self.mode = mode;
         self.basis = BasisFunctions::new(vec![switching_sets_9_5(s[v.fixed_p])], 0.001);
         Ok(())
@@ -259,9 +283,22 @@ impl Model for SwitchingFuzzySMC {
             .describe("reference amplitude of x_d = A sin(w t) (book: 0.1)")
             .unit("rad")
             .parameter(0.1);
-        let omega = d.real("omega").describe("reference angular frequency (book: 1)").unit("rad/s").parameter(1.0);
-        let k1 = d.real("k1").describe("sliding slope k1 (book: 30)").unit("1/s").min(0.0).parameter(gains.k1);
-        let gamma = d.real("gamma").describe("adaptation gain gamma (book: 150)").min(0.0).parameter(gains.gamma);
+        let omega = d
+            .real("omega")
+            .describe("reference angular frequency (book: 1)")
+            .unit("rad/s")
+            .parameter(1.0);
+        let k1 = d
+            .real("k1")
+            .describe("sliding slope k1 (book: 30)")
+            .unit("1/s")
+            .min(0.0)
+            .parameter(gains.k1);
+        let gamma = d
+            .real("gamma")
+            .describe("adaptation gain gamma (book: 150)")
+            .min(0.0)
+            .parameter(gains.gamma);
         let xite = d
             .real("xite")
             .describe("switching gain eta of the sgn baseline and of xite_sgn_s (book: 10 + 0.01)")
@@ -275,7 +312,9 @@ impl Model for SwitchingFuzzySMC {
             .parameter(0.1);
         let fixed_p = d
             .boolean("fixed_P")
-            .describe("false: mu_P as printed, 1/(1+exp(5(s-3))) (decreasing); true: 1/(1+exp(-5(s-3)))")
+            .describe(
+                "false: mu_P as printed, 1/(1+exp(5(s-3))) (decreasing); true: 1/(1+exp(-5(s-3)))",
+            )
             .parameter(false);
         let mode = d
             .integer("mode")
@@ -283,14 +322,47 @@ impl Model for SwitchingFuzzySMC {
             .min(1)
             .max(2)
             .parameter(2);
-        let g = d.real("g").describe("gravity in the controller's model").unit("m/s2").min(0.0).parameter(p.g);
-        let mc = d.real("mc").describe("cart mass in the controller's model").unit("kg").min(0.0).parameter(p.mc);
-        let m = d.real("m").describe("pole mass in the controller's model").unit("kg").min(0.0).parameter(p.m);
-        let l = d.real("l").describe("pole half length in the controller's model").unit("m").min(0.0).parameter(p.l);
-        let theta = d.real("theta").describe("measured pole angle x1").unit("rad").input(0.0);
-        let dtheta = d.real("dtheta").describe("measured pole rate x2").unit("rad/s").input(0.0);
+        let g = d
+            .real("g")
+            .describe("gravity in the controller's model")
+            .unit("m/s2")
+            .min(0.0)
+            .parameter(p.g);
+        let mc = d
+            .real("mc")
+            .describe("cart mass in the controller's model")
+            .unit("kg")
+            .min(0.0)
+            .parameter(p.mc);
+        let m = d
+            .real("m")
+            .describe("pole mass in the controller's model")
+            .unit("kg")
+            .min(0.0)
+            .parameter(p.m);
+        let l = d
+            .real("l")
+            .describe("pole half length in the controller's model")
+            .unit("m")
+            .min(0.0)
+            .parameter(p.l);
+        let theta = d
+            .real("theta")
+            .describe("measured pole angle x1")
+            .unit("rad")
+            .input(0.0);
+        let dtheta = d
+            .real("dtheta")
+            .describe("measured pole rate x2")
+            .unit("rad/s")
+            .input(0.0);
         let both = [theta.into(), dtheta.into()];
-        let u = d.real("u").describe("control force on the cart (eq. 9.42)").unit("N").depends_on(&both).output();
+        let u = d
+            .real("u")
+            .describe("control force on the cart (eq. 9.42)")
+            .unit("N")
+            .depends_on(&both)
+            .output();
         let xite_sgn_s = d
             .real("xite_sgn_s")
             .describe("xite sgn(s), logged for comparison with h")
@@ -303,9 +375,24 @@ impl Model for SwitchingFuzzySMC {
             .unit("rad/s2")
             .depends_on(&both)
             .output();
-        let s = d.real("s").describe("sliding variable s = -(k1 e + e')").unit("rad/s").depends_on(&both).output();
-        let e = d.real("e").describe("tracking error e = x_d - theta (the book's sign)").unit("rad").depends_on(&[theta.into()]).output();
-        let theta_ref = d.real("theta_ref").describe("reference angle x_d").unit("rad").depends_on(&[]).output();
+        let s = d
+            .real("s")
+            .describe("sliding variable s = -(k1 e + e')")
+            .unit("rad/s")
+            .depends_on(&both)
+            .output();
+        let e = d
+            .real("e")
+            .describe("tracking error e = x_d - theta (the book's sign)")
+            .unit("rad")
+            .depends_on(&[theta.into()])
+            .output();
+        let theta_ref = d
+            .real("theta_ref")
+            .describe("reference angle x_d")
+            .unit("rad")
+            .depends_on(&[])
+            .output();
         let theta_h = d
             .real_array("theta_h", RULES)
             .describe("adaptive consequents of the fuzzy switching term (N, Z, P)")
@@ -341,7 +428,10 @@ impl Model for SwitchingFuzzySMC {
             v: vars,
             plant: PendulumParams::default(),
             gains: Gains::default(),
-            reference: SineReference { amplitude: 0.1, omega: 1.0 },
+            reference: SineReference {
+                amplitude: 0.1,
+                omega: 1.0,
+            },
             mode: Mode::Fuzzy,
             basis: BasisFunctions::new(vec![switching_sets_9_5(false)], 0.001),
         })
@@ -366,7 +456,11 @@ impl Model for SwitchingFuzzySMC {
             Mode::Sign => xite_sgn_s,
             Mode::Fuzzy => {
                 let phi = self.phi(s);
-                st.reals(v.theta_h).iter().zip(phi).map(|(a, b)| a * b).sum()
+                st.reals(v.theta_h)
+                    .iter()
+                    .zip(phi)
+                    .map(|(a, b)| a * b)
+                    .sum()
             }
         };
         let gain = self.plant.gain(x1);
@@ -456,7 +550,11 @@ mod tests {
         r.initialize(0.0).unwrap();
         let s = 30.0 * x1 - 0.1;
         assert!((r.real("s") - s).abs() < 1e-14);
-        let mu = [1.0 / (1.0 + (5.0 * (s + 3.0)).exp()), (-s * s).exp(), 1.0 / (1.0 + (5.0 * (s - 3.0)).exp())];
+        let mu = [
+            1.0 / (1.0 + (5.0 * (s + 3.0)).exp()),
+            (-s * s).exp(),
+            1.0 / (1.0 + (5.0 * (s - 3.0)).exp()),
+        ];
         let sum: f64 = mu.iter().sum();
         let h = 0.1 * sum / (sum + 0.001);
         assert!((r.real("h") - h).abs() < 1e-15);

@@ -73,11 +73,22 @@ impl Accumulator {
     }
 }
 
-fn runners(mode: i32) -> (Runner<TwoLinkManipulator>, Runner<FuzzyFrictionCompensation>) {
+fn runners(
+    mode: i32,
+) -> (
+    Runner<TwoLinkManipulator>,
+    Runner<FuzzyFrictionCompensation>,
+) {
     runners_with(mode, 0)
 }
 
-fn runners_with(mode: i32, physical: i32) -> (Runner<TwoLinkManipulator>, Runner<FuzzyFrictionCompensation>) {
+fn runners_with(
+    mode: i32,
+    physical: i32,
+) -> (
+    Runner<TwoLinkManipulator>,
+    Runner<FuzzyFrictionCompensation>,
+) {
     let mut plant = Runner::<TwoLinkManipulator>::new(None).unwrap();
     plant.set_integer("physical", physical);
     let mut ctrl = Runner::<FuzzyFrictionCompensation>::new(None).unwrap();
@@ -86,7 +97,12 @@ fn runners_with(mode: i32, physical: i32) -> (Runner<TwoLinkManipulator>, Runner
     (plant, ctrl)
 }
 
-fn sample(acc: &mut Accumulator, t: f64, p: &Runner<TwoLinkManipulator>, c: &Runner<FuzzyFrictionCompensation>) {
+fn sample(
+    acc: &mut Accumulator,
+    t: f64,
+    p: &Runner<TwoLinkManipulator>,
+    c: &Runner<FuzzyFrictionCompensation>,
+) {
     acc.add(
         t,
         [p.real("q1"), p.real("q2")],
@@ -104,7 +120,15 @@ fn gauss_seidel(mode: i32, h: f64) -> ModelResult<Figures> {
 fn gauss_seidel_with(mode: i32, physical: i32, h: f64) -> ModelResult<Figures> {
     let (mut plant, mut ctrl) = runners_with(mode, physical);
     let mut acc = Accumulator::default();
-    run_loop(&mut plant, &mut ctrl, MEASURED, ACTUATED, h, STOP, |t, p, c| sample(&mut acc, t, p, c))?;
+    run_loop(
+        &mut plant,
+        &mut ctrl,
+        MEASURED,
+        ACTUATED,
+        h,
+        STOP,
+        |t, p, c| sample(&mut acc, t, p, c),
+    )?;
     Ok(acc.finish())
 }
 
@@ -140,7 +164,11 @@ fn assert_acceptance(fig: &Figures, what: &str) {
     println!("9.4 {what}: {fig:?}");
     for j in 0..2 {
         assert!(fig.max_error[j] < 2e-2, "{what}, joint {}: {fig:?}", j + 1);
-        assert!(fig.rms_friction_error[j] < 2.5, "{what}, joint {}: {fig:?}", j + 1);
+        assert!(
+            fig.rms_friction_error[j] < 2.5,
+            "{what}, joint {}: {fig:?}",
+            j + 1
+        );
     }
 }
 
@@ -149,7 +177,8 @@ fn assert_unstable(run: ModelResult<Figures>, what: &str) {
         Ok(fig) => {
             println!("9.4 {what}: {fig:?}");
             assert!(
-                fig.max_torque.iter().any(|&t| t > 1000.0) && fig.max_error.iter().any(|&e| e > 0.1),
+                fig.max_torque.iter().any(|&t| t > 1000.0)
+                    && fig.max_error.iter().any(|&e| e > 0.1),
                 "{what}: expected the instability of SPEC 6 (tau in the thousands of N.m, error \
                  in tenths of rad), got {fig:?}"
             );
@@ -169,7 +198,12 @@ fn fuzzy_compensation_tracks_both_joints_within_2e_2_rad_after_2_s() {
     let fig = fuzzy_at_systems_step();
     println!("9.4 fuzzy, Gauss-Seidel 0.25 ms: {fig:?}");
     for j in 0..2 {
-        assert!(fig.max_error[j] < 2e-2, "joint {}: max error {}", j + 1, fig.max_error[j]);
+        assert!(
+            fig.max_error[j] < 2e-2,
+            "joint {}: max error {}",
+            j + 1,
+            fig.max_error[j]
+        );
     }
 }
 
@@ -193,7 +227,10 @@ fn fuzzy_compensation_tracks_at_least_ten_times_better_than_the_uncompensated_ba
     println!("9.4 uncompensated baseline, Gauss-Seidel 0.25 ms: {base:?}");
     for j in 0..2 {
         let ratio = base.max_error[j] / fuzzy.max_error[j];
-        println!("9.4 joint {}: baseline/fuzzy max error ratio {ratio:.1}", j + 1);
+        println!(
+            "9.4 joint {}: baseline/fuzzy max error ratio {ratio:.1}",
+            j + 1
+        );
         assert!(ratio >= 10.0, "joint {}: ratio {ratio}", j + 1);
     }
 }
@@ -207,8 +244,14 @@ fn jacobi_coupling_at_the_systems_step_meets_the_same_figures() {
 /// SPEC 6: 0.5 ms reproduces the book (Gauss-Seidel), and so does 0.8 ms.
 #[test]
 fn gauss_seidel_at_half_a_millisecond_and_at_0_8_ms_meets_the_figures() {
-    assert_acceptance(&gauss_seidel(2, SPEC_STEP).unwrap(), "fuzzy, Gauss-Seidel 0.5 ms");
-    assert_acceptance(&gauss_seidel(2, 8e-4).unwrap(), "fuzzy, Gauss-Seidel 0.8 ms");
+    assert_acceptance(
+        &gauss_seidel(2, SPEC_STEP).unwrap(),
+        "fuzzy, Gauss-Seidel 0.5 ms",
+    );
+    assert_acceptance(
+        &gauss_seidel(2, 8e-4).unwrap(),
+        "fuzzy, Gauss-Seidel 0.8 ms",
+    );
 }
 
 /// SPEC 6: co-simulation at 1 ms is unstable (tau reaches thousands of N.m, the error tenths
@@ -229,5 +272,8 @@ fn jacobi_coupling_at_half_a_millisecond_is_unstable() {
 /// model terms still cancel, so the acceptance figures hold as well.
 #[test]
 fn physical_model_in_plant_and_controller_meets_the_figures() {
-    assert_acceptance(&gauss_seidel_with(2, 1, STEP).unwrap(), "fuzzy, physical = 1, Gauss-Seidel 0.25 ms");
+    assert_acceptance(
+        &gauss_seidel_with(2, 1, STEP).unwrap(),
+        "fuzzy, physical = 1, Gauss-Seidel 0.25 ms",
+    );
 }

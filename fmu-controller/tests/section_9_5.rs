@@ -32,8 +32,16 @@ struct Trace {
 
 impl Trace {
     fn window(&self, from: f64, to: f64) -> std::ops::Range<usize> {
-        let a = self.t.iter().position(|&t| t >= from - 1e-9).unwrap_or(self.t.len());
-        let b = self.t.iter().rposition(|&t| t <= to + 1e-9).map_or(a, |i| i + 1);
+        let a = self
+            .t
+            .iter()
+            .position(|&t| t >= from - 1e-9)
+            .unwrap_or(self.t.len());
+        let b = self
+            .t
+            .iter()
+            .rposition(|&t| t <= to + 1e-9)
+            .map_or(a, |i| i + 1);
         a..b
     }
 
@@ -77,7 +85,9 @@ impl Trace {
 /// The run of `mode` (1 or 2) at the systems' step: computed once, shared by the tests.
 fn run(mode: i32) -> Arc<Trace> {
     static RUNS: [OnceLock<Arc<Trace>>; 2] = [OnceLock::new(), OnceLock::new()];
-    RUNS[(mode - 1) as usize].get_or_init(|| Arc::new(run_at(mode, STEP))).clone()
+    RUNS[(mode - 1) as usize]
+        .get_or_init(|| Arc::new(run_at(mode, STEP)))
+        .clone()
 }
 
 fn run_at(mode: i32, step: f64) -> Trace {
@@ -125,7 +135,10 @@ fn fuzzy_switching_term_varies_u_at_least_ten_times_less_than_the_sign_baseline(
     let fuzzy = run(2);
     let sign = run(1);
     let w = fuzzy.window(2.0, STOP);
-    let (tv_f, tv_s) = (Trace::total_variation(&fuzzy.u[w.clone()]), Trace::total_variation(&sign.u[w.clone()]));
+    let (tv_f, tv_s) = (
+        Trace::total_variation(&fuzzy.u[w.clone()]),
+        Trace::total_variation(&sign.u[w.clone()]),
+    );
     println!(
         "9.5 TV(u) for t >= 2 s: fuzzy {tv_f:.1} N, sgn baseline {tv_s:.1} N, ratio {:.1}; \
          sgn baseline max |e| (t >= 2 s) = {:.5} rad",
@@ -144,7 +157,12 @@ fn oscillation(tr: &Trace) -> (f64, f64, [f64; 3], f64) {
     let w_h = tr.dominant_frequency(&tr.h, whole.clone(), 2.0, 20.0);
     let amp = |a: f64, b: f64| Trace::max_abs(&tr.s[tr.window(a, b)]);
     let d: Vec<f64> = whole.map(|i| tr.h[i] + 10.0 * tr.t[i].sin()).collect();
-    (w_s, w_h, [amp(0.0, 5.0), amp(20.0, 25.0), amp(45.0, 50.0)], Trace::rms(&d))
+    (
+        w_s,
+        w_h,
+        [amp(0.0, 5.0), amp(20.0, 25.0), amp(45.0, 50.0)],
+        Trace::rms(&d),
+    )
 }
 
 /// SPEC 5.5: with u of eq. (9.42), s' = -h - 10 sin t exactly, and h' = gamma |phi|² s + ...;
@@ -157,7 +175,11 @@ fn oscillation(tr: &Trace) -> (f64, f64, [f64; 3], f64) {
 #[test]
 fn fuzzy_loop_oscillates_undamped_between_sqrt_75_and_sqrt_150_rad_per_s() {
     for step in [STEP, 1e-4] {
-        let tr = if step == STEP { run(2) } else { Arc::new(run_at(2, step)) };
+        let tr = if step == STEP {
+            run(2)
+        } else {
+            Arc::new(run_at(2, step))
+        };
         let (w_s, w_h, [a_early, a_mid, a_late], h_dev) = oscillation(&tr);
         println!(
             "9.5 oscillation at step {step} s: s at {w_s:.2} rad/s ({:.3} Hz), h at {w_h:.2} \
@@ -169,11 +191,17 @@ fn fuzzy_loop_oscillates_undamped_between_sqrt_75_and_sqrt_150_rad_per_s() {
             Trace::rms(&tr.err),
         );
         for w in [w_s, w_h] {
-            assert!(w > 0.95 * 75f64.sqrt() && w < 150f64.sqrt(), "oscillation at {w} rad/s");
+            assert!(
+                w > 0.95 * 75f64.sqrt() && w < 150f64.sqrt(),
+                "oscillation at {w} rad/s"
+            );
         }
         // Undamped: the amplitude late in the run keeps at least that of the first 5 s
         // (within 10 %) and stays an order above the forced part 10/74 = 0.135 of s.
-        assert!(a_late > 0.9 * a_early && a_mid > 0.9 * a_early, "{a_early} {a_mid} {a_late}");
+        assert!(
+            a_late > 0.9 * a_early && a_mid > 0.9 * a_early,
+            "{a_early} {a_mid} {a_late}"
+        );
         assert!(a_late > 1.0, "late amplitude {a_late}");
         // h does not settle on -10 sin t: its deviation is larger than the disturbance.
         assert!(h_dev > 10.0 / 2f64.sqrt(), "RMS(h + 10 sin t) = {h_dev}");

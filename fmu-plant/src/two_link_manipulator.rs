@@ -21,7 +21,7 @@
 
 use crate::ode::rk4;
 use fmi2_export::{
-    Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
+    Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, Store,
 };
 use nalgebra::{Matrix2, Vector2};
@@ -86,7 +86,14 @@ pub struct ManipulatorParams {
 impl Default for ManipulatorParams {
     /// The book's values: r1 = 1, r2 = 0.8, m1 = 1, m2 = 1.5, g = 9.8, book-code convention.
     fn default() -> Self {
-        ManipulatorParams { r1: 1.0, r2: 0.8, m1: 1.0, m2: 1.5, g: 9.8, convention: Convention::BookCode }
+        ManipulatorParams {
+            r1: 1.0,
+            r2: 0.8,
+            m1: 1.0,
+            m2: 1.5,
+            g: 9.8,
+            convention: Convention::BookCode,
+        }
     }
 }
 
@@ -102,7 +109,10 @@ pub struct Friction {
 impl Default for Friction {
     /// The book's values: 15 q' + 6 sgn(q') on both joints.
     fn default() -> Self {
-        Friction { viscous: [15.0, 15.0], coulomb: [6.0, 6.0] }
+        Friction {
+            viscous: [15.0, 15.0],
+            coulomb: [6.0, 6.0],
+        }
     }
 }
 
@@ -166,7 +176,8 @@ impl ManipulatorParams {
                 self.m2 * self.r2 * c12,
             ),
             Convention::Physical => Vector2::new(
-                (self.m1 + self.m2) * self.r1 * self.g * q[0].cos() + self.m2 * self.r2 * self.g * c12,
+                (self.m1 + self.m2) * self.r1 * self.g * q[0].cos()
+                    + self.m2 * self.r2 * self.g * c12,
                 self.m2 * self.r2 * self.g * c12,
             ),
         }
@@ -186,7 +197,10 @@ impl ManipulatorParams {
         let rhs = tau - self.coriolis(q, dq) * dq - self.gravity(q) - friction;
         match h.cholesky() {
             Some(ch) => Ok(ch.solve(&rhs)),
-            None => Err(SingularMassMatrix { q2: q[1], det: h.determinant() }),
+            None => Err(SingularMassMatrix {
+                q2: q[1],
+                det: h.determinant(),
+            }),
         }
     }
 
@@ -194,10 +208,26 @@ impl ManipulatorParams {
     /// m2 sin² q2) ≥ m1 m2 r1² r2² > 0 at every configuration), g finite and ≥ 0.
     pub fn check(&self) -> ModelResult {
         for (name, v, what) in [
-            ("r1", self.r1, "the length of link 1 must be finite and > 0 m"),
-            ("r2", self.r2, "the length of link 2 must be finite and > 0 m"),
-            ("m1", self.m1, "the mass of link 1 must be finite and > 0 kg"),
-            ("m2", self.m2, "the mass of link 2 must be finite and > 0 kg"),
+            (
+                "r1",
+                self.r1,
+                "the length of link 1 must be finite and > 0 m",
+            ),
+            (
+                "r2",
+                self.r2,
+                "the length of link 2 must be finite and > 0 m",
+            ),
+            (
+                "m1",
+                self.m1,
+                "the mass of link 1 must be finite and > 0 kg",
+            ),
+            (
+                "m2",
+                self.m2,
+                "the mass of link 2 must be finite and > 0 kg",
+            ),
         ] {
             if !(v > 0.0 && v.is_finite()) {
                 return Err(ModelError::InvalidParameter {
@@ -267,8 +297,16 @@ impl TwoLinkManipulator {
             convention: Convention::from_parameter("physical", s[v.physical])?,
         };
         params.check()?;
-        let friction = Friction { viscous: [s[v.kv1], s[v.kv2]], coulomb: [s[v.kc1], s[v.kc2]] };
-        for (name, x) in [("kv1", s[v.kv1]), ("kv2", s[v.kv2]), ("kc1", s[v.kc1]), ("kc2", s[v.kc2])] {
+        let friction = Friction {
+            viscous: [s[v.kv1], s[v.kv2]],
+            coulomb: [s[v.kc1], s[v.kc2]],
+        };
+        for (name, x) in [
+            ("kv1", s[v.kv1]),
+            ("kv2", s[v.kv2]),
+            ("kc1", s[v.kc1]),
+            ("kc2", s[v.kc2]),
+        ] {
             if !x.is_finite() {
                 return Err(ModelError::InvalidParameter {
                     name: name.into(),
@@ -370,10 +408,30 @@ impl Model for TwoLinkManipulator {
     fn declare(d: &mut Declarer) -> Vars {
         let p = ManipulatorParams::default();
         let fr = Friction::default();
-        let r1 = d.real("r1").describe("length of link 1, r1").unit("m").min(0.0).parameter(p.r1);
-        let r2 = d.real("r2").describe("length of link 2, r2").unit("m").min(0.0).parameter(p.r2);
-        let m1 = d.real("m1").describe("mass of link 1, m1").unit("kg").min(0.0).parameter(p.m1);
-        let m2 = d.real("m2").describe("mass of link 2, m2").unit("kg").min(0.0).parameter(p.m2);
+        let r1 = d
+            .real("r1")
+            .describe("length of link 1, r1")
+            .unit("m")
+            .min(0.0)
+            .parameter(p.r1);
+        let r2 = d
+            .real("r2")
+            .describe("length of link 2, r2")
+            .unit("m")
+            .min(0.0)
+            .parameter(p.r2);
+        let m1 = d
+            .real("m1")
+            .describe("mass of link 1, m1")
+            .unit("kg")
+            .min(0.0)
+            .parameter(p.m1);
+        let m2 = d
+            .real("m2")
+            .describe("mass of link 2, m2")
+            .unit("kg")
+            .min(0.0)
+            .parameter(p.m2);
         let g = d
             .real("g")
             .describe("gravitational acceleration (used only when physical = 1)")
@@ -406,18 +464,42 @@ impl Model for TwoLinkManipulator {
             .describe("Coulomb friction level of joint 2 (book: 6)")
             .unit("N.m")
             .parameter(fr.coulomb[1]);
-        let q10 = d.real("q10").describe("initial angle of joint 1").unit("rad").parameter(0.0);
-        let dq10 = d.real("dq10").describe("initial rate of joint 1").unit("rad/s").parameter(0.0);
-        let q20 = d.real("q20").describe("initial angle of joint 2").unit("rad").parameter(0.0);
-        let dq20 = d.real("dq20").describe("initial rate of joint 2").unit("rad/s").parameter(0.0);
+        let q10 = d
+            .real("q10")
+            .describe("initial angle of joint 1")
+            .unit("rad")
+            .parameter(0.0);
+        let dq10 = d
+            .real("dq10")
+            .describe("initial rate of joint 1")
+            .unit("rad/s")
+            .parameter(0.0);
+        let q20 = d
+            .real("q20")
+            .describe("initial angle of joint 2")
+            .unit("rad")
+            .parameter(0.0);
+        let dq20 = d
+            .real("dq20")
+            .describe("initial rate of joint 2")
+            .unit("rad/s")
+            .parameter(0.0);
         let substeps = d
             .integer("substeps")
             .describe("RK4 substeps per communication step")
             .min(1)
             .max(100000)
             .parameter(10);
-        let tau1 = d.real("tau1").describe("torque on joint 1").unit("N.m").input(0.0);
-        let tau2 = d.real("tau2").describe("torque on joint 2").unit("N.m").input(0.0);
+        let tau1 = d
+            .real("tau1")
+            .describe("torque on joint 1")
+            .unit("N.m")
+            .input(0.0);
+        let tau2 = d
+            .real("tau2")
+            .describe("torque on joint 2")
+            .unit("N.m")
+            .input(0.0);
         let q1 = d
             .real("q1")
             .describe("angle of joint 1 (measured)")
@@ -444,13 +526,17 @@ impl Model for TwoLinkManipulator {
             .output();
         let f1 = d
             .real("F1")
-            .describe("true friction torque of joint 1 at the current state, kv1 dq1 + kc1 sgn(dq1)")
+            .describe(
+                "true friction torque of joint 1 at the current state, kv1 dq1 + kc1 sgn(dq1)",
+            )
             .unit("N.m")
             .initial_depends_on(&[dq10.into(), kv1.into(), kc1.into()])
             .output();
         let f2 = d
             .real("F2")
-            .describe("true friction torque of joint 2 at the current state, kv2 dq2 + kc2 sgn(dq2)")
+            .describe(
+                "true friction torque of joint 2 at the current state, kv2 dq2 + kc2 sgn(dq2)",
+            )
             .unit("N.m")
             .initial_depends_on(&[dq20.into(), kv2.into(), kc2.into()])
             .output();
@@ -583,7 +669,10 @@ mod tests {
         for q2 in [-2.0, -0.3, 0.0, 0.7, 1.9, 3.1] {
             let det = p.mass_matrix(q2).determinant();
             let expected = 1.5 * 1.0 * 0.64 * (1.0 + 1.5 * f64::sin(q2).powi(2));
-            assert!((det - expected).abs() < 1e-12, "q2 = {q2}: {det} vs {expected}");
+            assert!(
+                (det - expected).abs() < 1e-12,
+                "q2 = {q2}: {det} vs {expected}"
+            );
         }
     }
 
@@ -596,7 +685,9 @@ mod tests {
         assert!((h[(0, 0)] - 5.86).abs() < 1e-12 && (h[(0, 1)] - 2.16).abs() < 1e-12);
         assert!((h[(1, 1)] - 0.96).abs() < 1e-12);
         let z = Vector2::zeros();
-        let a = p.acceleration(z, z, Vector2::new(4.7, 2.2), Vector2::zeros()).unwrap();
+        let a = p
+            .acceleration(z, z, Vector2::new(4.7, 2.2), Vector2::zeros())
+            .unwrap();
         // rhs = [1, 1]; det = 5.86*0.96 - 2.16² = 0.96; H⁻¹ rhs = [0.96-2.16, 5.86-2.16]/0.96
         assert!((a[0] - (-1.2 / 0.96)).abs() < 1e-12, "{a}");
         assert!((a[1] - (3.7 / 0.96)).abs() < 1e-12, "{a}");
@@ -607,7 +698,10 @@ mod tests {
     #[test]
     fn conventions_differ_exactly_where_the_book_code_does() {
         let book = ManipulatorParams::default();
-        let phys = ManipulatorParams { convention: Convention::Physical, ..book };
+        let phys = ManipulatorParams {
+            convention: Convention::Physical,
+            ..book
+        };
         let q = Vector2::new(0.4, 0.9);
         let dq = Vector2::new(-1.3, 0.2);
         let c12 = 1.5 * 1.0 * 0.9f64.sin();
@@ -661,7 +755,9 @@ mod tests {
     fn rejects_a_massless_link_and_an_unknown_convention() {
         let mut r = Runner::<TwoLinkManipulator>::new(None).unwrap();
         r.set_real("m2", 0.0);
-        assert!(matches!(r.initialize(0.0), Err(ModelError::InvalidParameter { name, .. }) if name == "m2"));
+        assert!(
+            matches!(r.initialize(0.0), Err(ModelError::InvalidParameter { name, .. }) if name == "m2")
+        );
         let mut r = Runner::<TwoLinkManipulator>::new(None).unwrap();
         r.set_integer("physical", 3);
         assert!(r.initialize(0.0).is_err());
