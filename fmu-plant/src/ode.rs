@@ -68,10 +68,15 @@ mod tests {
         assert!((order - 4.0).abs() < 0.1, "observed order {order}");
     }
 
-    /// A time-dependent right-hand side: dx/dt = cos t, x(0) = 0 gives sin t.
+    /// A time-dependent right-hand side: dx/dt = cos t, x(0) = 0 gives sin t. For a
+    /// right-hand side of t alone RK4 is Simpson's rule, whose error is at most
+    /// h^4 (b - a) max|f^(4)| / 2880 = 1e-8 * 2 / 2880 = 6.9e-12 here; stages evaluated at
+    /// the wrong times would give an O(h) error instead.
     #[test]
     fn rk4_uses_stage_times() {
         let x = rk4(|t, _x: &[f64; 1]| [t.cos()], 0.0, [0.0], 2.0, 200);
-        assert!((x[0] - 2.0f64.sin()).abs() < 1e-12);
+        let bound = 0.01f64.powi(4) * 2.0 / 2880.0;
+        let err = (x[0] - 2.0f64.sin()).abs();
+        assert!(err <= bound, "error {err} above Simpson's bound {bound}");
     }
 }
