@@ -137,6 +137,26 @@ pub fn run(
     observed: &[Port],
     observer: &mut dyn Observer,
 ) -> Result<()> {
+    run_with_parameters(system, options, &[], observed, observer)
+}
+
+/// Runs `system` as [`run`] does, with extra parameter values for this run
+/// only: each `(port, value)` is set right after the bindings of its
+/// component (step 3 of the call sequence), in slice order, without cloning
+/// or changing `system`. The values must already have the variable's type
+/// (see [`System::bind_parameter`] for the checked conversion).
+///
+/// For many runs of one loaded system (sweeps, benchmarks): the FMUs stay
+/// loaded in `system`, each call instantiates every component once, and the
+/// stepping loop allocates nothing for Real, Integer and Boolean variables.
+/// Stop a run early by returning an error from the observer.
+pub fn run_with_parameters(
+    system: &System,
+    options: &RunOptions,
+    overrides: &[(Port, Value)],
+    observed: &[Port],
+    observer: &mut dyn Observer,
+) -> Result<()> {
     let order = match (options.algorithm, system.propagation_order()) {
         (_, Ok(order)) => order,
         // Jacobi breaks loops while stepping, but initialization still
@@ -153,7 +173,7 @@ pub fn run(
     for inst in &mut instances {
         inst.setup_experiment(None, options.start, Some(options.stop))?;
     }
-    for (c, inst) in system.components.iter().zip(&mut instances) {
+    for (ci, (c, inst)) in system.components.iter().zip(&mut instances).enumerate() {
         let md = c.fmu.description();
         for p in &c.parameters {
             inst.set(&md.variables[p.variable], &p.value).map_err(|e| {
@@ -164,6 +184,12 @@ pub fn run(
                         c.name, md.variables[p.variable].name, p.origin
                     ),
                 )
+            })?;
+        }
+        for (port, value) in overrides.iter().filter(|(p, _)| p.component == ci) {
+            let var = &md.variables[port.variable];
+            inst.set(var, value).map_err(|e| {
+                annotate(e, &format!("setting {}.{} (run override)", c.name, var.name))
             })?;
         }
     }
