@@ -202,7 +202,26 @@ impl<M: Model> Instance<M> {
     /// `fmi2Instantiate`: check the arguments, decode the resource location, create the model.
     /// On failure the reason is logged through `sink` and `None` is returned.
     pub fn instantiate(args: InstantiateArgs<'_>, sink: Box<dyn LogSink>) -> Option<Self> {
-        let (iface, vars) = Interface::of::<M>();
+        // The resource folder is decoded first: a model may read its interface from it
+        // (`Model::interface_from`). What went wrong with it is logged after the GUID check.
+        let decoded = args.resource_location.map(resource_dir);
+        let resource_dir = decoded.as_ref().and_then(|d| d.as_ref().ok()).cloned();
+        let source = crate::model::InterfaceSource { resource_dir: resource_dir.as_deref() };
+        let (iface, vars) = match Interface::from_source::<M>(&source) {
+            Ok(built) => built,
+            Err(e) => {
+                let meta = M::meta();
+                let mut logging = Logging::new(&meta, sink, args.logging_on);
+                let m = format!(
+                    "fmi2Instantiate: the interface of {} could not be read from its resources \
+                     folder ({}): {e}",
+                    meta.model_identifier,
+                    resource_dir.as_ref().map_or("none given".into(), |p| p.display().to_string())
+                );
+                logging.log(Status::Error, crate::LOG_ERROR, &m);
+                return None;
+            }
+        };
         let mut logging = Logging::new(&iface.meta, sink, args.logging_on);
         let mut fail = |m: String| {
             logging.log(
@@ -244,7 +263,7 @@ impl<M: Model> Instance<M> {
             }
             None => return fail(format!("fmuGUID is NULL; expected {guid}")),
         }
-        let resource_dir = match args.resource_location {
+        match decoded {
             None => {
                 logging.log(
                     Status::Ok,
@@ -252,19 +271,13 @@ impl<M: Model> Instance<M> {
                     "fmi2Instantiate: fmuResourceLocation is NULL: the model runs without its \
                      resources folder",
                 );
-                None
             }
-            Some(uri) => match resource_dir(uri) {
-                Ok(p) => Some(p),
-                Err(e) => {
-                    let m = format!(
-                        "fmi2Instantiate: {e}: the model runs without its resources folder"
-                    );
-                    logging.log(Status::Ok, crate::LOG_CALLS, &m);
-                    None
-                }
-            },
-        };
+            Some(Ok(_)) => {}
+            Some(Err(e)) => {
+                let m = format!("fmi2Instantiate: {e}: the model runs without its resources folder");
+                logging.log(Status::Ok, crate::LOG_CALLS, &m);
+            }
+        }
         let mut warned = false;
         let model = {
             let mut ctx = Ctx {

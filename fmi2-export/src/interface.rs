@@ -1,6 +1,6 @@
 //! A model's interface: its [`ModelMeta`] and its declared variables, gathered and checked once.
 
-use crate::model::{Model, ModelMeta};
+use crate::model::{InterfaceSource, Model, ModelMeta, ModelResult};
 use crate::variables::{BaseType, Causality, Declarer, VarRef, Variable};
 
 /// Everything the C ABI and the XML writer need to know about a model, besides its code.
@@ -35,6 +35,15 @@ impl Interface {
         let vars = M::declare(&mut d);
         let iface = Interface::new(M::meta(), d.into_variables());
         (iface, vars)
+    }
+
+    /// The interface of `M` built from `source` ([`Model::interface_from`]): what
+    /// `fmi2Instantiate` uses. For a model with a static interface it equals
+    /// [`Interface::of`]. Panics on declarations that break the standard, as [`Interface::of`].
+    pub fn from_source<M: Model>(source: &InterfaceSource<'_>) -> ModelResult<(Interface, M::Vars)> {
+        let mut d = Declarer::new();
+        let (meta, vars) = M::interface_from(source, &mut d)?;
+        Ok((Interface::new(meta, d.into_variables()), vars))
     }
 
     /// Gather an interface from explicit parts (see [`Interface::of`]).

@@ -29,8 +29,8 @@ pub mod variables;
 pub mod xml;
 
 pub use model::{
-    Context, DefaultExperiment, Documentation, LogLevel, Model, ModelError, ModelMeta,
-    ModelResult, Resource,
+    Context, DefaultExperiment, Documentation, InterfaceSource, LogLevel, Model, ModelError,
+    ModelMeta, ModelResult, Resource,
 };
 pub use store::Store;
 pub use variables::{

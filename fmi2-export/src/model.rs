@@ -132,6 +132,16 @@ pub struct ModelMeta {
     pub resources: &'static [Resource],
 }
 
+/// Where a model whose interface depends on its resources finds them (see
+/// [`Model::interface_from`]).
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub struct InterfaceSource<'a> {
+    /// The FMU's `resources/` folder, decoded from `fmuResourceLocation` at `fmi2Instantiate`
+    /// (`None` if the host gave none or it could not be decoded); for a generator such as
+    /// `fis2fmu`, the folder it is about to pack.
+    pub resource_dir: Option<&'a Path>,
+}
+
 /// A co-simulation model in safe Rust.
 ///
 /// The export layer calls these methods; it owns the [`Store`], enforces the FMI state machine
@@ -144,14 +154,32 @@ pub struct ModelMeta {
 /// [`Model::do_step`] at `fmi2DoStep` (followed by [`Model::outputs`] at the new time), and
 /// [`Model::restored`] after `fmi2SetFMUstate`, `fmi2DeSerializeFMUstate` or `fmi2Reset`.
 pub trait Model: Sized + Send + 'static {
-    /// Handles to the declared variables.
-    type Vars: Copy + Send + Sync + 'static;
+    /// Handles to the declared variables (`Clone` rather than `Copy` so that a model whose
+    /// interface comes from its resources can hold its variable lists here).
+    type Vars: Clone + Send + Sync + 'static;
 
     /// Fixed facts: identifier, description, default experiment, documentation, resources.
     fn meta() -> ModelMeta;
 
     /// Declare every variable once; the handles returned are passed to [`Model::new`].
     fn declare(d: &mut Declarer) -> Self::Vars;
+
+    /// The model's facts and declarations, for a model whose interface is read from its
+    /// resources (e.g. a fuzzy controller whose inputs are those of a `.fis` file).
+    ///
+    /// Called instead of [`Model::meta`] and [`Model::declare`] by
+    /// [`crate::interface::Interface::from_source`], which `fmi2Instantiate` and
+    /// [`crate::testing::Runner`] use, so a generator that writes `modelDescription.xml` from
+    /// the same `source` gets the same interface and GUID as the instance. The default is
+    /// the static interface: `(Self::meta(), Self::declare(d))`; models with a fixed interface
+    /// do not override it. An error fails `fmi2Instantiate` with its message.
+    fn interface_from(
+        source: &InterfaceSource<'_>,
+        d: &mut Declarer,
+    ) -> ModelResult<(ModelMeta, Self::Vars)> {
+        let _ = source;
+        Ok((Self::meta(), Self::declare(d)))
+    }
 
     /// Create the model (at `fmi2Instantiate`). Do not read parameters here: they are set later.
     fn new(vars: Self::Vars, ctx: &mut dyn Context) -> ModelResult<Self>;

@@ -51,16 +51,18 @@ pub struct Runner<M: Model> {
 }
 
 impl<M: Model> Runner<M> {
-    /// Declare and create the model, with its resources at `resource_dir` if given.
+    /// Declare and create the model, with its resources at `resource_dir` if given. The
+    /// interface is built as `fmi2Instantiate` builds it ([`Interface::from_source`]).
     pub fn new(resource_dir: Option<PathBuf>) -> ModelResult<Self> {
-        let (interface, vars) = Interface::of::<M>();
+        let source = crate::model::InterfaceSource { resource_dir: resource_dir.as_deref() };
+        let (interface, vars) = Interface::from_source::<M>(&source)?;
         let store = Store::from_start_values(&interface.variables);
         let mut ctx = TestContext {
             instance_name: "test".into(),
             resource_dir,
             messages: Vec::new(),
         };
-        let model = M::new(vars, &mut ctx)?;
+        let model = M::new(vars.clone(), &mut ctx)?;
         Ok(Runner { interface, vars, model, store, ctx, time: 0.0 })
     }
 
