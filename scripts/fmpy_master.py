@@ -244,8 +244,9 @@ class Master:
 
     def run(self, output: Path, algorithm: str = "gauss-seidel", step: float | None = None,
             stop: float | None = None, overrides: list[str] = (),
-            start: float | None = None) -> int:
-        """Run and write ``output``; returns the number of steps taken."""
+            start: float | None = None, time_base: str = "seconds") -> int:
+        """Run and write ``output``; returns the number of steps taken. ``time_base="ns"`` uses
+        libcosim's time arithmetic instead of cosim's (see :func:`time_grid_ns`)."""
         if algorithm not in ALGORITHMS:
             raise MasterError(f"unknown algorithm {algorithm!r} (use one of {ALGORITHMS})")
         order = self.order
@@ -263,7 +264,7 @@ class Master:
         if t_end is None:
             raise MasterError(f"{self.system.ssd_path}: no stopTime in ssd:DefaultExperiment: "
                               "give --stop")
-        grid = time_grid(t0, t_end, h)
+        grid = time_grid(t0, t_end, h) if time_base == "seconds" else time_grid_ns(t0, t_end, h)
         params = self._parameters(list(overrides))
         started = []
         try:
@@ -320,6 +321,16 @@ def time_grid(start: float, stop: float, step: float) -> list[float]:
     return [start + k * step for k in range(n)] + [stop]
 
 
+def time_grid_ns(start: float, stop: float, step: float) -> list[float]:
+    """Communication points as libcosim computes them: time is an integer count of nanoseconds,
+    ``T_k = T_0 + k*round(step*1e9)``, converted to seconds as ``double(T_k) / 1e9`` (C++
+    ``std::chrono::duration<double>``); its step size is the difference of two such values. The
+    grid has as many points as :func:`time_grid` gives."""
+    n = len(time_grid(start, stop, step)) - 1
+    t0_ns, h_ns = round(start * 1e9), round(step * 1e9)
+    return [float(t0_ns + k * h_ns) / 1e9 for k in range(n + 1)]
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -333,12 +344,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("-p", "--parameter", "--param", dest="param", action="append", default=[],
                     metavar="COMP.VAR=VALUE",
                     help="override a parameter after the SSP bindings (repeatable)")
+    ap.add_argument("--time-base", choices=("seconds", "ns"), default="seconds",
+                    help="seconds: t_k = start + k*H (cosim); ns: libcosim's integer nanoseconds")
     args = ap.parse_args(argv)
     workdir = Path(tempfile.mkdtemp(prefix="fmpy_master-"))
     try:
         master = Master(load_system(args.system), workdir)
         n = master.run(Path(args.output), args.algorithm, args.step, args.stop, args.param,
-                       args.start)
+                       args.start, args.time_base)
     except (MasterError, SspError) as err:
         print(f"fmpy_master: {err}", file=sys.stderr)
         return 1

@@ -2,13 +2,16 @@
 results are what the co-simulation scheme it uses predicts.
 
 1. **libcosim = our Jacobi.** libcosim steps every FMU and then transfers the outputs (Jacobi,
-   one step of delay per connection; INTEROP.md). Our masters' ``--algorithm jacobi`` does the
-   same operations, so the two must agree up to the representation of time: libcosim counts
-   integer nanoseconds and passes ``t_k = k*1e6 ns -> double`` and a step that differs from
-   ``H`` by a rounding unit, where we pass ``t_k = k*H``. Those relative perturbations of 1e-16
-   in time move the trajectories by far less than 1e-9 over a 10 s run of a stable loop, which is
-   the tolerance. This checks that libcosim loads our .ssd, applies its parameter bindings and
-   reads our FMUs exactly as our masters do.
+   one step of delay per connection; INTEROP.md). Our masters' ``--algorithm jacobi`` makes the
+   same FMI calls; only the time arithmetic differs: libcosim counts integer nanoseconds and
+   passes ``double(T_k)/1e9`` and a step that is the difference of two such values, where cosim
+   passes ``t_k = k*H``. Those differ by a rounding unit, and a loop with a sampled derivative and
+   an integrator (9.2: s-dot = (s_k - s_(k-1))/h feeds the integral of dK, gain 400) amplifies
+   that to 1e-8, so no fixed tolerance is honest across systems. Instead the fmpy master is run
+   with libcosim's time arithmetic (``--time-base ns``): then both perform identical floating-
+   point operations and must agree to 1e-12 (they are bit-identical). Together with
+   test_masters_agree (cosim = fmpy master) this checks that libcosim loads our .ssd, applies its
+   parameter bindings and runs our FMUs exactly as our masters do.
 
 2. **Jacobi against Gauss-Seidel (9.1).** The two differ only in what the controller sees: in
    Jacobi its output over [t_k, t_k+H] is computed from the plant outputs at t_(k-1). The bound on
@@ -49,20 +52,20 @@ import pytest
 
 from conftest import system_dirs
 
-TOL_LIBCOSIM = 1e-9
+TOL = 1e-12
 C = 25.0  # SPEC 1.2
 
 
-def test_libcosim_equals_our_jacobi(system, masters):
+def test_libcosim_equals_our_jacobi_on_its_time_grid(system, masters):
     lib = masters.run("libcosim", system, "jacobi")
-    ours = masters.run("rust", system, "jacobi")
+    ours = masters.run("fmpy", system, "jacobi", ("--time-base", "ns"))
     assert list(lib.columns) == list(ours.columns)
     assert len(lib.time) == len(ours.time)
-    assert np.max(np.abs(lib.time - ours.time)) <= 1e-12
+    assert np.max(np.abs(lib.time - ours.time)) <= TOL
     for name in ours.columns:
         x, y = lib[name], ours[name]
         err = np.abs(x - y) / (1.0 + np.abs(y))
-        assert err.max() <= TOL_LIBCOSIM, f"{system.name}: {name} differs by {err.max():.3g}"
+        assert err.max() <= TOL, f"{system.name}: {name} differs by {err.max():.3g}"
 
 
 def sliding(res):
