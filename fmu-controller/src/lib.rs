@@ -6,12 +6,14 @@
 //! - [`friction_compensation`]: 9.4, adaptive fuzzy friction compensation of a two-link manipulator;
 //! - [`switch_gain`]: 9.2, SMC of a servo with fuzzy regulation of the switching gain;
 //! - [`switching_fuzzy`]: 9.5, adaptive SMC with a fuzzy switching term;
+//! - [`fis_controller`]: any MATLAB `.fis` rule base as a controller FMU (`fis2fmu`, issue 6);
 //! - [`rule_base`]: loading `.fis` rule bases from the FMU's resources;
 //! - [`sign`]: MATLAB's `sign`.
 #![deny(missing_docs)]
 #![deny(unsafe_code)]
 
 pub mod equivalent_control;
+pub mod fis_controller;
 pub mod fuzzy_approximation;
 pub mod friction_compensation;
 pub mod rule_base;
@@ -20,6 +22,7 @@ pub mod switch_gain;
 pub mod switching_fuzzy;
 
 pub use equivalent_control::FuzzyEquivalentSMC;
+pub use fis_controller::FisController;
 pub use friction_compensation::FuzzyFrictionCompensation;
 pub use fuzzy_approximation::FuzzyApproxSMC;
 pub use switch_gain::FuzzySwitchGainSMC;

@@ -1,0 +1,756 @@
+//! `FisController`: any MATLAB `.fis` rule base as an FMI 2.0 co-simulation controller
+//! (issue 6, `fis2fmu`). The interface is not fixed: it is read at `fmi2Instantiate` from the
+//! FMU's `resources/` folder ([`Model::interface_from`]).
+//!
+//! Resources:
+//! - `resources/controller.fis`: the rule base the FMU evaluates (MATLAB `evalfis` semantics,
+//!   [`fuzzy_logic::Evaluator`]);
+//! - `resources/fis2fmu.toml`: the options [`FisOptions`] that `fis2fmu` recorded.
+//!
+//! Interface, in declaration order:
+//! - parameters `gain_<input>` (tunable, one per input named with `--input-gain`) and
+//!   `gain_<output>` (tunable, `--output-gain`);
+//! - one Real input per fuzzy input, named after it ([`sanitize`]), except the input that
+//!   `--pd` drives internally;
+//! - one Real output per fuzzy output, named after it;
+//! - locals: the `--pd` memory and derivative, the `--pi` integrals, the sample counter.
+//!
+//! Semantics at a sample instant t_k (every communication point, or with a sample period T the
+//! first communication point at or after each t_0 + n T):
+//! ```text
+//! x_i  = gain_i u_i                                  fuzzy input i (gain 1 if none declared)
+//! --pd E:  x_2 = gain_2 (u_E(t_k) - u_E(t_j)) / (t_k - t_j)   t_j the previous sample; 0 at the first
+//! y    = evalfis(x, controller.fis)                  no clipping unless --clip
+//! out  = gain_out y                                  (no --pi)
+//! --pi:    out = gain_out I,  I(t + h) = I(t) + h y_held,  I(t_0) = 0
+//! ```
+//! Between sample instants the outputs hold their last values. A fuzzy input outside its range
+//! logs one warning per excursion (MATLAB evaluates it as it is; `--clip` clips it first); when
+//! no rule fires the outputs are the range midpoints (MATLAB) and a warning is logged.
+//!
+//! GUID: the model's facts ([`ModelMeta`]) come from `fis2fmu.toml` alone, including the SHA-256
+//! of the `.fis` file that was packaged; the variables come from the `.fis` file present at
+//! instantiation. A user may therefore replace `resources/controller.fis` in place by one with
+//! the same inputs and outputs (names, order, ranges, and for Mamdani outputs their kind): the
+//! GUID is unchanged and the FMU logs that it evaluates a file other than the packaged one. A
+//! replacement that changes the interface changes the GUID, and `fmi2Instantiate` refuses it
+//! (the `modelDescription.xml` no longer describes the FMU): regenerate with `fis2fmu`.
+
+use fmi2_export::{
+    Boolean, Context, Declarer, DefaultExperiment, Documentation, Integer, InterfaceSource,
+    LogLevel, Model, ModelError, ModelMeta, ModelResult, Real, Store, VarRef,
+};
+use fuzzy_logic::{EvalOptions, Evaluator, Fis, FisKind};
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+use std::collections::{BTreeMap, HashSet};
+use std::path::Path;
+use std::sync::{Arc, Mutex};
+
+/// File name of the rule base in `resources/`.
+pub const FIS_FILE: &str = "controller.fis";
+/// File name of the options in `resources/`.
+pub const OPTIONS_FILE: &str = "fis2fmu.toml";
+/// Relative tolerance deciding whether a communication point is a sample instant.
+const SAMPLE_TOLERANCE: f64 = 1e-9;
+
+/// The options `fis2fmu` records in `resources/fis2fmu.toml`.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct FisOptions {
+    /// `modelIdentifier` (a C identifier).
+    pub model_identifier: String,
+    /// SHA-256 (lowercase hex) of the `.fis` file that was packaged.
+    pub fis_sha256: String,
+    /// Clip each fuzzy input to its range before evaluating (not MATLAB's default).
+    #[serde(default)]
+    pub clip: bool,
+    /// Start values of the tunable input gains, by fuzzy input name (original or sanitized).
+    #[serde(default)]
+    pub input_gains: BTreeMap<String, f64>,
+    /// Start values of the tunable output gains, by fuzzy output name.
+    #[serde(default)]
+    pub output_gains: BTreeMap<String, f64>,
+    /// `--pd E`: the fuzzy input whose backward difference drives the `.fis`'s second input.
+    #[serde(default)]
+    pub pd: Option<String>,
+    /// `--pi`: the outputs integrate the fuzzy outputs.
+    #[serde(default)]
+    pub pi: bool,
+    /// Sample period T, s; 0: every communication point is a sample instant.
+    #[serde(default)]
+    pub sample_period: f64,
+}
+
+impl FisOptions {
+    /// The TOML text written to `resources/fis2fmu.toml`.
+    pub fn to_toml(&self) -> String {
+        let body = toml::to_string(self).unwrap_or_else(|e| format!("# not serializable: {e}\n"));
+        format!(
+            "# Options of this FMU, written by fis2fmu. The FMU reads them at fmi2Instantiate;\n\
+             # changing them changes the FMU's GUID (regenerate with fis2fmu instead).\n{body}"
+        )
+    }
+
+    /// Parse `fis2fmu.toml`.
+    pub fn from_toml(text: &str) -> Result<FisOptions, String> {
+        toml::from_str(text).map_err(|e| e.to_string())
+    }
+}
+
+/// SHA-256 of `bytes` as lowercase hex.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// A variable name made from a fuzzy variable's name: ASCII letters, digits and `_` kept,
+/// every other character replaced by `_`, a leading digit or an empty name prefixed by `x`.
+pub fn sanitize(name: &str) -> String {
+    let mut s: String =
+        name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' }).collect();
+    if s.is_empty() || s.starts_with(|c: char| c.is_ascii_digit()) {
+        s.insert(0, 'x');
+    }
+    s
+}
+
+/// Names made unique in order of allocation (`name`, `name_2`, `name_3`, ...).
+#[derive(Default)]
+struct Names(HashSet<String>);
+
+impl Names {
+    fn take(&mut self, wanted: &str) -> String {
+        let mut name = wanted.to_string();
+        let mut k = 2;
+        while self.0.contains(&name) {
+            name = format!("{wanted}_{k}");
+            k += 1;
+        }
+        self.0.insert(name.clone());
+        name
+    }
+}
+
+/// The FMU's name of each fuzzy input and output: [`sanitize`]d, unique over all of them.
+pub fn variable_names(fis: &Fis) -> (Vec<String>, Vec<String>) {
+    let mut names = Names::default();
+    let inputs = fis.inputs.iter().map(|v| names.take(&sanitize(&v.name))).collect();
+    let outputs = fis.outputs.iter().map(|v| names.take(&sanitize(&v.name))).collect();
+    (inputs, outputs)
+}
+
+/// Index of the fuzzy variable called `name` (its `.fis` name, else its FMU name).
+pub fn find_variable(original: &[&str], fmu: &[String], name: &str) -> Option<usize> {
+    original.iter().position(|n| *n == name).or_else(|| fmu.iter().position(|n| n == name))
+}
+
+/// The `--pd` wiring: FMU input `source` is differentiated into the second fuzzy input.
+#[derive(Clone, Copy, Debug)]
+struct Pd {
+    source: usize,
+    /// Raw derivative du_E/dt fed (times its gain) to the second fuzzy input.
+    rate: Real,
+    /// u_E at the previous sample instant.
+    previous: Real,
+    /// Time of the previous sample instant, s.
+    previous_time: Real,
+    /// Whether there was a previous sample instant.
+    started: Boolean,
+}
+
+/// Sampling with a fixed period.
+#[derive(Clone, Copy, Debug)]
+struct Sampling {
+    period: f64,
+    /// t_0, the start time.
+    origin: Real,
+    /// Number of sample instants taken so far.
+    count: Integer,
+}
+
+/// Everything declared for one `.fis` file and its options.
+#[derive(Debug)]
+pub struct Layout {
+    /// The rule base read at instantiation.
+    pub fis: Fis,
+    /// SHA-256 of that file.
+    pub fis_sha256: String,
+    /// The recorded options.
+    pub options: FisOptions,
+    /// FMU input of each fuzzy input (`None` for the one `--pd` drives).
+    inputs: Vec<Option<Real>>,
+    /// Gain parameter of each fuzzy input, if declared.
+    input_gains: Vec<Option<Real>>,
+    outputs: Vec<Real>,
+    output_gains: Vec<Option<Real>>,
+    pd: Option<Pd>,
+    /// `--pi`: (fuzzy output y held over the step, its integral I) per output.
+    pi: Vec<(Real, Real)>,
+    sampling: Option<Sampling>,
+}
+
+/// Handles of a `FisController`: the layout read from the resources (`None` for the static
+/// interface, which has no variables).
+#[derive(Clone, Debug, Default)]
+pub struct FisVars(Option<Arc<Layout>>);
+
+/// One `&'static str` per distinct text: [`ModelMeta`] holds static strings, and an FMU is
+/// instantiated with the same few texts again and again, so each is leaked once.
+fn intern(text: String) -> &'static str {
+    static TEXTS: Mutex<Option<HashSet<&'static str>>> = Mutex::new(None);
+    let mut guard = TEXTS.lock().unwrap_or_else(|p| p.into_inner());
+    let set = guard.get_or_insert_with(HashSet::new);
+    if let Some(s) = set.get(text.as_str()) {
+        return s;
+    }
+    let s: &'static str = Box::leak(text.into_boxed_str());
+    set.insert(s);
+    s
+}
+
+/// As [`intern`], for a list of texts.
+fn intern_list(texts: Vec<String>) -> &'static [&'static str] {
+    static LISTS: Mutex<Option<HashSet<&'static [&'static str]>>> = Mutex::new(None);
+    let items: Vec<&'static str> = texts.into_iter().map(intern).collect();
+    let mut guard = LISTS.lock().unwrap_or_else(|p| p.into_inner());
+    let set = guard.get_or_insert_with(HashSet::new);
+    if let Some(s) = set.get(items.as_slice()) {
+        return s;
+    }
+    let s: &'static [&'static str] = Box::leak(items.into_boxed_slice());
+    set.insert(s);
+    s
+}
+
+fn resource_error(path: &Path, reason: impl Into<String>) -> ModelError {
+    ModelError::Resource { path: path.display().to_string(), reason: reason.into() }
+}
+
+/// Read and check `controller.fis` and `fis2fmu.toml` in `dir`.
+pub fn read_resources(dir: &Path) -> ModelResult<(Fis, String, FisOptions)> {
+    let fis_path = dir.join(FIS_FILE);
+    let bytes = std::fs::read(&fis_path).map_err(|e| resource_error(&fis_path, e.to_string()))?;
+    let text = String::from_utf8(bytes.clone())
+        .map_err(|_| resource_error(&fis_path, "is not UTF-8 text"))?;
+    let fis = fuzzy_logic::parse_fis(&text).map_err(|e| resource_error(&fis_path, e.to_string()))?;
+    fis.validate().map_err(|e| resource_error(&fis_path, e.to_string()))?;
+    let opt_path = dir.join(OPTIONS_FILE);
+    let opt_text =
+        std::fs::read_to_string(&opt_path).map_err(|e| resource_error(&opt_path, e.to_string()))?;
+    let options = FisOptions::from_toml(&opt_text).map_err(|e| resource_error(&opt_path, e))?;
+    Ok((fis, sha256_hex(&bytes), options))
+}
+
+fn range_text(r: [f64; 2]) -> String {
+    format!("[{}, {}]", fuzzy_logic::fis_file::format_number(r[0]), fuzzy_logic::fis_file::format_number(r[1]))
+}
+
+/// Declare the variables of `fis` with `options` (see the module documentation).
+fn declare_layout(
+    fis: Fis,
+    fis_sha256: String,
+    options: FisOptions,
+    d: &mut Declarer,
+) -> Result<Layout, String> {
+    let (in_names, out_names) = variable_names(&fis);
+    let originals_in: Vec<&str> = fis.inputs.iter().map(|v| v.name.as_str()).collect();
+    let originals_out: Vec<&str> = fis.outputs.iter().map(|v| v.name.as_str()).collect();
+    let mut names = Names::default();
+    for n in in_names.iter().chain(&out_names) {
+        names.take(n);
+    }
+    let pd_source = match &options.pd {
+        None => None,
+        Some(e) => {
+            if fis.inputs.len() < 2 {
+                return Err(format!(
+                    "--pd {e}: the rule base has {} input(s); --pd needs a second input to feed \
+                     the derivative to",
+                    fis.inputs.len()
+                ));
+            }
+            let i = find_variable(&originals_in, &in_names, e).ok_or_else(|| {
+                format!("--pd {e}: no fuzzy input is named {e} (inputs: {})", originals_in.join(", "))
+            })?;
+            if i == 1 {
+                return Err(format!(
+                    "--pd {e}: {e} is the rule base's second input, which --pd feeds with the \
+                     derivative; name the input to differentiate (usually the first)"
+                ));
+            }
+            Some(i)
+        }
+    };
+    for name in options.input_gains.keys() {
+        find_variable(&originals_in, &in_names, name).ok_or_else(|| {
+            format!("--input-gain {name}=...: no fuzzy input is named {name} (inputs: {})", originals_in.join(", "))
+        })?;
+    }
+    for name in options.output_gains.keys() {
+        find_variable(&originals_out, &out_names, name).ok_or_else(|| {
+            format!("--output-gain {name}=...: no fuzzy output is named {name} (outputs: {})", originals_out.join(", "))
+        })?;
+    }
+    if !(options.sample_period.is_finite() && options.sample_period >= 0.0) {
+        return Err(format!(
+            "--sample-period {}: give a finite period > 0 s (or omit it to sample at every \
+             communication point)",
+            options.sample_period
+        ));
+    }
+    let gain_of = |map: &BTreeMap<String, f64>, original: &str, fmu: &str| {
+        map.get(original).or_else(|| map.get(fmu)).copied()
+    };
+
+    // Parameters: the gains.
+    let mut input_gains = Vec::new();
+    for (i, v) in fis.inputs.iter().enumerate() {
+        let g = gain_of(&options.input_gains, &v.name, &in_names[i]).map(|k| {
+            let what = if Some(i) == pd_source.map(|_| 1) {
+                "the derivative".to_string()
+            } else {
+                format!("input {}", in_names[i])
+            };
+            d.real(&names.take(&format!("gain_{}", in_names[i])))
+                .describe(&format!(
+                    "Gain on fuzzy input {} ('{}'): fuzzy value = gain x {what}",
+                    i + 1,
+                    v.name
+                ))
+                .tunable()
+                .parameter(k)
+        });
+        input_gains.push(g);
+    }
+    let mut output_gains = Vec::new();
+    for (j, v) in fis.outputs.iter().enumerate() {
+        let g = gain_of(&options.output_gains, &v.name, &out_names[j]).map(|k| {
+            d.real(&names.take(&format!("gain_{}", out_names[j])))
+                .describe(&format!(
+                    "Gain on fuzzy output {} ('{}'): output = gain x {}",
+                    j + 1,
+                    v.name,
+                    if options.pi { "integral of the fuzzy output" } else { "fuzzy output" }
+                ))
+                .tunable()
+                .parameter(k)
+        });
+        output_gains.push(g);
+    }
+
+    // Inputs.
+    let clip_text = if options.clip {
+        "clipped to the range before evaluation (--clip), with a logged warning"
+    } else {
+        "evaluated without clipping, as MATLAB's evalfis does, with a logged warning"
+    };
+    let mut inputs = Vec::new();
+    for (i, v) in fis.inputs.iter().enumerate() {
+        if pd_source.is_some() && i == 1 {
+            inputs.push(None);
+            continue;
+        }
+        let start = if v.range[0] <= 0.0 && 0.0 <= v.range[1] { 0.0 } else { v.midpoint() };
+        let scaled = if input_gains[i].is_some() { format!("gain_{} x {}", in_names[i], in_names[i]) } else { "this input".into() };
+        let r = d
+            .real(&in_names[i])
+            .describe(&format!(
+                "Fuzzy input {} '{}', range {}: the fuzzy value is {scaled}; outside the range it \
+                 is {clip_text} (no min/max is declared, so any value is accepted)",
+                i + 1,
+                v.name,
+                range_text(v.range)
+            ))
+            .input(start);
+        inputs.push(Some(r));
+    }
+    let fmu_inputs: Vec<VarRef> = inputs.iter().flatten().map(|&r| r.into()).collect();
+
+    // Outputs.
+    let mut outputs = Vec::new();
+    for (j, v) in fis.outputs.iter().enumerate() {
+        let law = if options.pi { "the integral of fuzzy output" } else { "fuzzy output" };
+        let gain = if output_gains[j].is_some() { format!("gain_{} x ", out_names[j]) } else { String::new() };
+        let mut b = d.real(&out_names[j]).describe(&format!(
+            "{gain}{law} {} '{}', range {}",
+            j + 1,
+            v.name,
+            range_text(v.range)
+        ));
+        // A Mamdani output is defuzzified on a grid over its range: min/max hold exactly
+        // when nothing scales or integrates it. Sugeno outputs are not bounded by their range.
+        if fis.kind == FisKind::Mamdani && output_gains[j].is_none() && !options.pi {
+            b = b.min(v.range[0]).max(v.range[1]);
+        }
+        let deps: &[VarRef] = if options.pi { &[] } else { &fmu_inputs };
+        outputs.push(b.depends_on(deps).output());
+    }
+
+    // Locals.
+    let pd = pd_source.map(|source| {
+        let e = &in_names[source];
+        Pd {
+            source,
+
+            rate: d
+                .real(&names.take(&format!("{}_rate", in_names[1])))
+                .describe(&format!(
+                    "Backward difference of {e} over the last sample interval, fed (times its \
+                     gain) to fuzzy input 2 '{}'; 0 at the first sample",
+                    fis.inputs[1].name
+                ))
+                .local(0.0),
+            previous: d
+                .real(&names.take(&format!("{e}_previous")))
+                .describe(&format!("{e} at the previous sample instant"))
+                .local(0.0),
+            previous_time: d
+                .real(&names.take(&format!("{e}_previous_time")))
+                .describe("Time of the previous sample instant")
+                .unit("s")
+                .local(0.0),
+            started: d
+                .boolean(&names.take(&format!("{e}_previous_valid")))
+                .describe("Whether there was a previous sample instant")
+                .local(false),
+        }
+    });
+    let pi = if options.pi {
+        fis.outputs
+            .iter()
+            .enumerate()
+            .map(|(j, v)| {
+                let y = d
+                    .real(&names.take(&format!("{}_fuzzy", out_names[j])))
+                    .describe(&format!("Fuzzy output {} '{}' (the integrand, held over each step)", j + 1, v.name))
+                    .local(0.0);
+                let i = d
+                    .real(&names.take(&format!("{}_integral", out_names[j])))
+                    .describe(&format!("Integral of fuzzy output {} '{}' since the start", j + 1, v.name))
+                    .local(0.0);
+                (y, i)
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let sampling = (options.sample_period > 0.0).then(|| Sampling {
+        period: options.sample_period,
+        origin: d
+            .real(&names.take("sample_origin"))
+            .describe("Start time t0 of the sampling grid t0 + n T")
+            .unit("s")
+            .local(0.0),
+        count: d
+            .integer(&names.take("sample_count"))
+            .describe("Number of sample instants taken")
+            .local(0),
+    });
+    Ok(Layout { fis, fis_sha256, options, inputs, input_gains, outputs, output_gains, pd, pi, sampling })
+}
+
+const SUMMARY_HEAD: &str = "A fuzzy controller generated by <code>fis2fmu</code> from a MATLAB \
+<code>.fis</code> rule base. It evaluates <code>resources/controller.fis</code> with the semantics \
+of MATLAB's <code>evalfis</code> (fuzzy-logic crate).";
+
+fn meta_of(options: &FisOptions, fis_name: &str, kind: FisKind) -> ModelMeta {
+    let o = options;
+    let mut equations = vec!["x_i = gain_i * u_i        (gain 1 where no gain parameter is declared)".to_string()];
+    if let Some(e) = &o.pd {
+        equations.push(format!(
+            "x_2 = gain_2 * (u_{e}(t_k) - u_{e}(t_j)) / (t_k - t_j)   t_j the previous sample instant; 0 at the first"
+        ));
+    }
+    equations.push(format!(
+        "y = evalfis(x, controller.fis){}",
+        if o.clip { "   with x clipped to the input ranges (--clip)" } else { "   no clipping (MATLAB)" }
+    ));
+    if o.pi {
+        equations.push("output = gain_out * I,  I(t + h) = I(t) + h * y_held,  I(t0) = 0   (--pi)".into());
+    } else {
+        equations.push("output = gain_out * y".into());
+    }
+    let sampling = if o.sample_period > 0.0 {
+        format!(
+            "Sample period T = {} s: the inputs are sampled and the outputs computed at the first \
+             communication point at or after each t0 + n T (relative tolerance 1e-9); between \
+             samples the outputs hold their last values. Use a communication step that divides T.",
+            o.sample_period
+        )
+    } else {
+        "No sample period: the outputs are recomputed from the inputs at every communication point.".into()
+    };
+    let notes = vec![
+        format!(
+            "Packaged rule base: <code>resources/controller.fis</code>, system '{}' ({}), SHA-256 \
+             <code>{}</code>. It can be replaced in place by a file with the same inputs and \
+             outputs (names, order, ranges): the GUID does not change and the FMU logs that it \
+             evaluates another file. A replacement that changes them changes the GUID and \
+             fmi2Instantiate refuses it: regenerate the FMU with fis2fmu.",
+            crate::fis_controller::escape_html(fis_name),
+            kind.matlab_name(),
+            o.fis_sha256
+        ),
+        "Input ranges are not declared as min/max (fmi2SetReal would reject values outside \
+         them, while MATLAB evaluates any value); each input's description gives its range, and \
+         a fuzzy input outside it logs one warning per excursion. Mamdani outputs without a gain \
+         or integration declare their range as min/max, which defuzzification guarantees."
+            .into(),
+        sampling.clone(),
+        format!("Options recorded in <code>resources/fis2fmu.toml</code>: <pre>{}</pre>", escape_html(&o.to_toml())),
+    ];
+    ModelMeta {
+        model_identifier: intern(o.model_identifier.clone()),
+        description: intern(format!("Fuzzy controller '{fis_name}' from a MATLAB .fis rule base (fis2fmu)")),
+        author: "fis2fmu (fsmc-fmu project)",
+        version: "1.0.0",
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 10.0,
+            step_size: if o.sample_period > 0.0 { o.sample_period } else { 1e-3 },
+            tolerance: None,
+        },
+        log_categories: &[(crate::LOG_RULE_BASE, "Loading and evaluating the fuzzy rule base")],
+        documentation: Documentation {
+            book_section: "none: a user's MATLAB .fis rule base, packaged by fis2fmu",
+            summary: SUMMARY_HEAD,
+            equations: intern_list(equations),
+            coupling: intern(format!(
+                "Any communication step. {sampling} Outputs depend directly on the inputs{} \
+                 (ModelStructure).",
+                if o.pi { " only through the integral, so not directly" } else { "" }
+            )),
+            integration: if o.pi {
+                "--pi: the integral advances by h times the fuzzy output held over the step (exact for the held value)"
+            } else {
+                "None: a static map of the sampled inputs"
+            },
+            notes: intern_list(notes),
+        },
+        resources: &[],
+    }
+}
+
+/// Escape text for HTML.
+pub fn escape_html(text: &str) -> String {
+    fmi2_export::docs::escape(text)
+}
+
+/// The rule base's interface and the layout, read from a resources folder.
+fn build(dir: Option<&Path>, d: &mut Declarer) -> ModelResult<(ModelMeta, FisVars)> {
+    let dir = dir.ok_or_else(|| {
+        ModelError::Other(format!(
+            "no resources folder: a FisController FMU reads resources/{FIS_FILE} and \
+             resources/{OPTIONS_FILE} (generate it with fis2fmu)"
+        ))
+    })?;
+    let (fis, sha, options) = read_resources(dir)?;
+    let meta = meta_of(&options, &fis.name, fis.kind);
+    let layout = declare_layout(fis, sha, options, d)
+        .map_err(|reason| resource_error(&dir.join(OPTIONS_FILE), reason))?;
+    Ok((meta, FisVars(Some(Arc::new(layout)))))
+}
+
+/// The generic fuzzy controller (see the module documentation).
+#[derive(Debug)]
+pub struct FisController {
+    layout: Arc<Layout>,
+    evaluator: Evaluator,
+    x: Vec<f64>,
+    y: Vec<f64>,
+    /// Per fuzzy input: outside its range at the last evaluation (one warning per excursion).
+    outside: Vec<bool>,
+    /// No rule fired at the last evaluation (one warning per such episode).
+    silent: bool,
+}
+
+impl FisController {
+    fn is_sample_instant(&self, t: f64, s: &Store) -> bool {
+        match self.layout.sampling {
+            None => true,
+            Some(sm) => {
+                let next = s[sm.origin] + f64::from(s[sm.count]) * sm.period;
+                t >= next - SAMPLE_TOLERANCE * next.abs().max(1.0)
+            }
+        }
+    }
+
+    fn evaluate(&mut self, t: f64, s: &mut Store, ctx: &mut dyn Context) -> ModelResult {
+        let l = &*self.layout;
+        for (i, x) in self.x.iter_mut().enumerate() {
+            let gain = l.input_gains[i].map_or(1.0, |g| s[g]);
+            let raw = match (l.inputs[i], l.pd) {
+                (Some(u), _) => s[u],
+                (None, Some(pd)) => {
+                    let u = l.inputs[pd.source].map_or(0.0, |r| s[r]);
+                    let dt = t - s[pd.previous_time];
+                    let rate = if s[pd.started] && dt > 0.0 { (u - s[pd.previous]) / dt } else { 0.0 };
+                    s[pd.rate] = rate;
+                    rate
+                }
+                (None, None) => 0.0,
+            };
+            *x = gain * raw;
+        }
+        for (i, v) in l.fis.inputs.iter().enumerate() {
+            let x = self.x[i];
+            let out = !(v.range[0] <= x && x <= v.range[1]);
+            if out && !self.outside[i] {
+                ctx.warn(&format!(
+                    "t = {t} s: fuzzy input {} '{}' = {x} is outside its range {}; {}",
+                    i + 1,
+                    v.name,
+                    range_text(v.range),
+                    if l.options.clip { "it is clipped (--clip)" } else { "it is evaluated as it is, as MATLAB's evalfis does (no clipping)" }
+                ));
+            }
+            self.outside[i] = out;
+        }
+        let report = self
+            .evaluator
+            .try_eval(&l.fis, &self.x, &mut self.y)
+            .map_err(|e| ModelError::Other(format!("t = {t} s: rule base '{}': {e}", l.fis.name)))?;
+        if !report.any_rule_fired && !self.silent {
+            ctx.warn(&format!(
+                "t = {t} s: no rule of '{}' fires for inputs {:?}; each output is the middle of its range, as MATLAB's evalfis does",
+                l.fis.name, self.x
+            ));
+        }
+        self.silent = !report.any_rule_fired;
+        for (j, &y) in self.y.iter().enumerate() {
+            let gain = l.output_gains[j].map_or(1.0, |g| s[g]);
+            match l.pi.get(j) {
+                Some(&(fuzzy, integral)) => {
+                    s[fuzzy] = y;
+                    s[l.outputs[j]] = gain * s[integral];
+                }
+                None => s[l.outputs[j]] = gain * y,
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Model for FisController {
+    type Vars = FisVars;
+
+    /// The static facts, used only when the resources cannot be read.
+    fn meta() -> ModelMeta {
+        let mut m = meta_of(&FisOptions { model_identifier: "FisController".into(), ..Default::default() }, "none", FisKind::Mamdani);
+        m.description = "Fuzzy controller from a MATLAB .fis rule base (fis2fmu): resources missing";
+        m
+    }
+
+    /// No variables: the interface comes from the resources ([`Model::interface_from`]).
+    fn declare(_d: &mut Declarer) -> FisVars {
+        FisVars(None)
+    }
+
+    fn interface_from(source: &InterfaceSource<'_>, d: &mut Declarer) -> ModelResult<(ModelMeta, FisVars)> {
+        build(source.resource_dir, d)
+    }
+
+    fn new(vars: FisVars, ctx: &mut dyn Context) -> ModelResult<Self> {
+        let layout = vars.0.ok_or_else(|| {
+            ModelError::Other(format!(
+                "FisController has no rule base: it needs resources/{FIS_FILE} and resources/{OPTIONS_FILE} (generate the FMU with fis2fmu)"
+            ))
+        })?;
+        let options = EvalOptions { clip_inputs: layout.options.clip, ..EvalOptions::default() };
+        let evaluator = Evaluator::with_options(&layout.fis, options)
+            .map_err(|e| ModelError::Other(format!("rule base '{}': {e}", layout.fis.name)))?;
+        if layout.fis_sha256 != layout.options.fis_sha256 {
+            ctx.warn(&format!(
+                "resources/{FIS_FILE} is not the file fis2fmu packaged (SHA-256 {} recorded, {} found); \
+                 it has the same interface, so this FMU evaluates it",
+                layout.options.fis_sha256, layout.fis_sha256
+            ));
+        }
+        ctx.log(
+            LogLevel::Info,
+            crate::LOG_RULE_BASE,
+            &format!(
+                "rule base '{}' ({}, {} inputs, {} outputs, {} rules) loaded from resources/{FIS_FILE}",
+                layout.fis.name,
+                layout.fis.kind.matlab_name(),
+                layout.fis.inputs.len(),
+                layout.fis.outputs.len(),
+                layout.fis.rules.len()
+            ),
+        );
+        let (n_in, n_out) = (layout.fis.inputs.len(), layout.fis.outputs.len());
+        Ok(FisController {
+            layout,
+            evaluator,
+            x: vec![0.0; n_in],
+            y: vec![0.0; n_out],
+            outside: vec![false; n_in],
+            silent: false,
+        })
+    }
+
+    fn initialize(&mut self, t: f64, s: &mut Store, _ctx: &mut dyn Context) -> ModelResult {
+        let l = &*self.layout;
+        for (i, g) in l.input_gains.iter().enumerate() {
+            if let Some(g) = g.filter(|&g| !s[g].is_finite()) {
+                return Err(ModelError::InvalidParameter {
+                    name: format!("gain of input {}", l.fis.inputs[i].name),
+                    value: s[g].to_string(),
+                    reason: "must be a finite number".into(),
+                });
+            }
+        }
+        for g in l.output_gains.iter().flatten() {
+            if !s[*g].is_finite() {
+                return Err(ModelError::InvalidParameter {
+                    name: "output gain".into(),
+                    value: s[*g].to_string(),
+                    reason: "must be a finite number".into(),
+                });
+            }
+        }
+        if let Some(sm) = l.sampling {
+            s[sm.origin] = t;
+            s[sm.count] = 0;
+        }
+        if let Some(pd) = l.pd {
+            s[pd.started] = false;
+            s[pd.rate] = 0.0;
+        }
+        for &(y, i) in &l.pi {
+            s[y] = 0.0;
+            s[i] = 0.0;
+        }
+        Ok(())
+    }
+
+    fn outputs(&mut self, t: f64, s: &mut Store, ctx: &mut dyn Context) -> ModelResult {
+        if self.is_sample_instant(t, s) {
+            self.evaluate(t, s, ctx)?;
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, s: &mut Store, _ctx: &mut dyn Context) -> ModelResult {
+        let sample = self.is_sample_instant(t, s);
+        let l = &*self.layout;
+        for &(y, i) in &l.pi {
+            s[i] += h * s[y];
+        }
+        if sample {
+            if let Some(pd) = l.pd {
+                s[pd.previous] = l.inputs[pd.source].map_or(0.0, |r| s[r]);
+                s[pd.previous_time] = t;
+                s[pd.started] = true;
+            }
+            if let Some(sm) = l.sampling {
+                // The next instant after t: one more than those taken, skipping any a step
+                // longer than the period jumped over.
+                let passed = ((t - s[sm.origin]) / sm.period + SAMPLE_TOLERANCE).floor() + 1.0;
+                let n = passed.max(f64::from(s[sm.count]) + 1.0);
+                s[sm.count] = n.clamp(0.0, f64::from(i32::MAX)) as i32;
+            }
+        }
+        Ok(())
+    }
+}
