@@ -1,0 +1,60 @@
+//! Running part of the work in a child process of the `hostile-host` binary, so that a
+//! crash (signal), an abort or a hang of an FMU becomes a finding instead of a dead runner.
+
+use std::io::Read;
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::Duration;
+use wait_timeout::ChildExt;
+
+/// How a child ended.
+#[derive(Debug)]
+pub enum Outcome {
+    /// It exited with this code; its standard output.
+    Exited(i32, String),
+    /// A signal killed it (a crash or an abort).
+    Crashed(String),
+    /// It ran past the watchdog and was killed (a hang).
+    Hung,
+}
+
+/// Run `exe args...`, killing it after `watchdog` (a hang watchdog, not a performance
+/// limit).
+pub fn run(exe: &Path, args: &[String], watchdog: Duration) -> Outcome {
+    let mut child = Command::new(exe)
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("cannot start {}: {e}", exe.display()));
+    let mut out = child.stdout.take().expect("piped");
+    let mut err = child.stderr.take().expect("piped");
+    let reader = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = out.read_to_string(&mut s);
+        s
+    });
+    let err_reader = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = err.read_to_string(&mut s);
+        s
+    });
+    let status = match child.wait_timeout(watchdog).expect("wait") {
+        Some(s) => s,
+        None => {
+            let _ = child.kill();
+            let _ = child.wait();
+            return Outcome::Hung;
+        }
+    };
+    let stdout = reader.join().unwrap_or_default();
+    let stderr = err_reader.join().unwrap_or_default();
+    match status.code() {
+        Some(c) => Outcome::Exited(c, stdout),
+        None => {
+            use std::os::unix::process::ExitStatusExt;
+            let tail: String = stderr.chars().rev().take(2000).collect::<Vec<_>>().into_iter().rev().collect();
+            Outcome::Crashed(format!("killed by signal {:?}; stderr tail: {tail}", status.signal()))
+        }
+    }
+}

@@ -1,0 +1,250 @@
+//! `hostile-host`: the long runs of the hostile host (issue 5) and the child processes its
+//! tests spawn. `hostile-host --help` lists the commands.
+
+use clap::{Parser, Subcommand};
+use hostile_host::child::{self, Outcome};
+use hostile_host::fmu::{self, Unpacked};
+use hostile_host::sequence::{self, Case, Finding, Stats, Vars};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+#[derive(Parser)]
+#[command(about = "Try hard to make the project's FMUs hurt their host (issue 5)")]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Random FMI call sequences on every FMU in target/fmu/, each FMU in child processes.
+    Sequences {
+        /// Sequences per FMU.
+        #[arg(long, default_value_t = 100_000)]
+        per_fmu: u64,
+        /// Seed of the generator.
+        #[arg(long, default_value_t = 5)]
+        seed: u64,
+        /// Only FMUs whose model identifier contains this.
+        #[arg(long)]
+        fmu: Option<String>,
+        /// Child processes at once.
+        #[arg(long, default_value_t = 2)]
+        jobs: usize,
+        /// Where shrunk failing sequences are written.
+        #[arg(long)]
+        regressions: Option<PathBuf>,
+    },
+    /// (child) Run sequences `start..start+count` of one FMU; prints a JSON report.
+    RunSequences {
+        #[arg(long)]
+        fmu: PathBuf,
+        #[arg(long)]
+        seed: u64,
+        #[arg(long, default_value_t = 0)]
+        start: u64,
+        #[arg(long)]
+        count: u64,
+    },
+    /// (child) Run one case from a JSON file on one FMU; exit 1 with a JSON finding if it fails.
+    RunCase {
+        #[arg(long)]
+        fmu: PathBuf,
+        #[arg(long)]
+        case: PathBuf,
+    },
+}
+
+/// What a `run-sequences` child reports.
+#[derive(Serialize, Deserialize, Debug, Default)]
+struct Report {
+    stats: Stats,
+    findings: Vec<(u64, Finding, Case)>,
+}
+
+/// A regression file: a shrunk case that once failed, and what failed.
+#[derive(Serialize, Deserialize, Debug)]
+pub struct Regression {
+    /// The model identifier of the FMU it failed on.
+    pub fmu: String,
+    /// Name of the bug.
+    pub bug: String,
+    /// What was observed.
+    pub finding: String,
+    /// The case.
+    pub case: Case,
+}
+
+const MAX_FINDINGS: usize = 3;
+
+fn main() {
+    let cli = Cli::parse();
+    let code = match cli.cmd {
+        Cmd::Sequences { per_fmu, seed, fmu, jobs, regressions } => sequences(per_fmu, seed, fmu, jobs, regressions),
+        Cmd::RunSequences { fmu, seed, start, count } => {
+            let u = Unpacked::open(&fmu).unwrap_or_else(|e| die(&e));
+            let report = run_range(&u, seed, start, count);
+            println!("{}", serde_json::to_string(&report).expect("json"));
+            0
+        }
+        Cmd::RunCase { fmu, case } => {
+            let u = Unpacked::open(&fmu).unwrap_or_else(|e| die(&e));
+            let text = std::fs::read_to_string(&case).unwrap_or_else(|e| die(&e.to_string()));
+            let case: Case = serde_json::from_str(&text).unwrap_or_else(|e| die(&e.to_string()));
+            let bin = u.load().unwrap_or_else(|e| die(&e));
+            let vars = Vars::of(&u.md);
+            match sequence::run_case(&bin, &u, &vars, &case, &mut Stats::default()) {
+                Ok(()) => 0,
+                Err(f) => {
+                    println!("{}", serde_json::to_string(&f).expect("json"));
+                    1
+                }
+            }
+        }
+    };
+    std::process::exit(code);
+}
+
+fn die(m: &str) -> ! {
+    eprintln!("hostile-host: {m}");
+    std::process::exit(2)
+}
+
+fn run_range(u: &Unpacked, seed: u64, start: u64, count: u64) -> Report {
+    let bin = u.load().unwrap_or_else(|e| die(&e));
+    let vars = Vars::of(&u.md);
+    let mut report = Report::default();
+    for i in start..start + count {
+        let case = sequence::generate(u, &vars, seed, i);
+        if let Err(f) = sequence::run_case(&bin, u, &vars, &case, &mut report.stats) {
+            let shrunk = sequence::shrink(&case, |c| {
+                sequence::run_case(&bin, u, &vars, c, &mut Stats::default()).is_err()
+            });
+            let f2 = sequence::run_case(&bin, u, &vars, &shrunk, &mut Stats::default()).err().unwrap_or(f);
+            report.findings.push((i, f2, shrunk));
+            if report.findings.len() >= MAX_FINDINGS {
+                break;
+            }
+        }
+    }
+    report
+}
+
+fn exe() -> PathBuf {
+    std::env::current_exe().expect("own path")
+}
+
+/// The generous hang watchdog of one child (scaled by its work).
+fn watchdog(count: u64) -> Duration {
+    Duration::from_secs(120 + count / 100)
+}
+
+fn run_child_range(fmu: &Path, seed: u64, start: u64, count: u64) -> Result<Report, String> {
+    let args = vec![
+        "run-sequences".into(),
+        "--fmu".into(),
+        fmu.display().to_string(),
+        "--seed".into(),
+        seed.to_string(),
+        "--start".into(),
+        start.to_string(),
+        "--count".into(),
+        count.to_string(),
+    ];
+    match child::run(&exe(), &args, watchdog(count)) {
+        Outcome::Exited(0, out) => serde_json::from_str(out.lines().last().unwrap_or(""))
+            .map_err(|e| format!("unreadable child report: {e}")),
+        Outcome::Exited(c, _) => Err(format!("child exited with {c}")),
+        Outcome::Crashed(m) => Err(m),
+        Outcome::Hung => Err(format!("hung (no answer within {:?})", watchdog(count))),
+    }
+}
+
+/// A child died on `start..start+count`: find the first sequence that kills it, then shrink.
+fn locate_crash(u: &Unpacked, seed: u64, mut start: u64, mut count: u64, why: String) -> (u64, String, Case) {
+    let mut why = why;
+    while count > 1 {
+        let half = count / 2;
+        match run_child_range(&u.source, seed, start, half) {
+            Err(m) => {
+                why = m;
+                count = half;
+            }
+            Ok(_) => {
+                start += half;
+                count -= half;
+            }
+        }
+    }
+    let vars = Vars::of(&u.md);
+    let case = sequence::generate(u, &vars, seed, start);
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("case.json");
+    let crashes = |c: &Case| {
+        std::fs::write(&file, serde_json::to_string(c).expect("json")).expect("write");
+        let args = vec!["run-case".into(), "--fmu".into(), u.source.display().to_string(), "--case".into(), file.display().to_string()];
+        !matches!(child::run(&exe(), &args, watchdog(0)), Outcome::Exited(0, _))
+    };
+    let shrunk = sequence::shrink(&case, crashes);
+    (start, why, shrunk)
+}
+
+fn sequences(per_fmu: u64, seed: u64, filter: Option<String>, jobs: usize, regressions: Option<PathBuf>) -> i32 {
+    let fmus = fmu::discover().unwrap_or_else(|e| die(&e));
+    let unpacked: Vec<Unpacked> = fmus
+        .iter()
+        .map(|p| Unpacked::open(p).unwrap_or_else(|e| die(&e)))
+        .filter(|u| filter.as_deref().is_none_or(|f| u.name().contains(f)))
+        .collect();
+    let t0 = Instant::now();
+    let results = std::sync::Mutex::new(Vec::new());
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|s| {
+        for _ in 0..jobs.max(1) {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                let Some(u) = unpacked.get(i) else { break };
+                let t = Instant::now();
+                let r = match run_child_range(&u.source, seed, 0, per_fmu) {
+                    Ok(r) => r,
+                    Err(why) => {
+                        let (index, why, case) = locate_crash(u, seed, 0, per_fmu, why);
+                        Report { stats: Stats::default(), findings: vec![(index, Finding { op: None, message: format!("CRASH: {why}") }, case)] }
+                    }
+                };
+                results.lock().unwrap().push((u.name().to_string(), r, t.elapsed()));
+            });
+        }
+    });
+    let mut results = results.into_inner().unwrap();
+    results.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut total = Stats::default();
+    let mut findings = 0;
+    println!("| FMU | sequences | calls | illegal calls | other errors | bad components | states fed | resealed accepted | findings | time |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for (name, r, t) in &results {
+        let s = &r.stats;
+        println!(
+            "| {name} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1} s |",
+            s.sequences, s.calls, s.illegal, s.rejected, s.bad_component, s.states_fed, s.resealed_accepted,
+            r.findings.len(), t.as_secs_f64()
+        );
+        total.add(s);
+        for (i, f, case) in &r.findings {
+            findings += 1;
+            eprintln!("FINDING {name} seed {seed} sequence {i}: op {:?}: {}\n  shrunk: {}", f.op, f.message, serde_json::to_string(case).unwrap());
+            if let Some(dir) = &regressions {
+                let reg = Regression { fmu: name.clone(), bug: "unnamed".into(), finding: f.message.clone(), case: case.clone() };
+                let path = dir.join(format!("{name}-seed{seed}-seq{i}.json"));
+                std::fs::write(&path, serde_json::to_string_pretty(&reg).unwrap()).expect("write regression");
+                eprintln!("  written to {}", path.display());
+            }
+        }
+    }
+    println!(
+        "\ntotal: {} sequences, {} calls, {} illegal, {} findings, {:.1} s wall",
+        total.sequences, total.calls, total.illegal, findings, t0.elapsed().as_secs_f64()
+    );
+    i32::from(findings > 0)
+}
