@@ -24,6 +24,8 @@ enum Command {
     Run(commands::run::RunArgs),
     /// Print an FMU's variables, capabilities and output dependencies.
     Inspect(commands::inspect::InspectArgs),
+    /// Turn a MATLAB .fis rule base into an FMI 2.0 Co-Simulation FMU.
+    Fis2fmu(commands::fis2fmu::Fis2FmuArgs),
 }
 
 fn main() -> ExitCode {
@@ -31,6 +33,15 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run(args) => commands::run::run(args),
         Command::Inspect(args) => commands::inspect::run(args),
+        Command::Fis2fmu(args) => {
+            return commands::fis2fmu::run(args).map_or_else(
+                |e| {
+                    eprintln!("error: {e}");
+                    ExitCode::FAILURE
+                },
+                |()| ExitCode::SUCCESS,
+            );
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,11 +5,14 @@
 //! - [`xml_files`]: `modelDescription/<id>.xml`, written and compared;
 //! - [`fmu`]: the contents of an `.fmu` and writing it;
 //! - [`ssp`]: `systems/<name>/` to `target/ssp/<name>.ssp`;
+//! - [`fis2fmu`], [`fis_doc`]: a MATLAB `.fis` rule base to an FMU, and its documentation page;
 //! - [`archive`]: deterministic zip files (fixed order, timestamps and permissions).
 #![deny(missing_docs)]
 
 pub mod archive;
 pub mod error;
+pub mod fis2fmu;
+pub mod fis_doc;
 pub mod fmu;
 pub mod registry;
 pub mod ssp;

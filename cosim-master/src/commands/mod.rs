@@ -1,4 +1,5 @@
 //! One module per subcommand of `cosim`.
 
+pub mod fis2fmu;
 pub mod inspect;
 pub mod run;
