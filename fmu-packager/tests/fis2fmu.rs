@@ -1,0 +1,178 @@
+//! fis2fmu: the generated FMU's model, driven from the resources fis2fmu packs, equals the fuzzy
+//! crate's evaluation of the same file exactly (sweeps, --pd, --pi, sample-and-hold); the XML's
+//! GUID is the one the instance computes; a malformed .fis writes nothing.
+
+use fmi2_export::interface::Interface;
+use fmi2_export::testing::Runner;
+use fmi2_export::InterfaceSource;
+use fmu_controller::FisController;
+use fmu_packager::fis2fmu::{self, Fis2FmuOptions};
+use std::path::{Path, PathBuf};
+
+fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples").join(name)
+}
+
+/// The resources folder of the FMU fis2fmu builds for `fis` with `o`, unpacked.
+fn resources(fis: &Path, o: &Fis2FmuOptions) -> (tempfile::TempDir, Interface, String) {
+    let bytes = std::fs::read(fis).unwrap();
+    let (iface, members) = fis2fmu::members(fis, &bytes, b"not a binary".to_vec(), o).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let mut xml = String::new();
+    for m in members {
+        if let Some(name) = m.name.strip_prefix("resources/") {
+            std::fs::write(dir.path().join(name), &m.contents).unwrap();
+        }
+        if m.name == "modelDescription.xml" {
+            xml = String::from_utf8(m.contents).unwrap();
+        }
+    }
+    (dir, iface, xml)
+}
+
+fn runner(dir: &Path) -> Runner<FisController> {
+    Runner::<FisController>::new(Some(dir.to_path_buf())).unwrap()
+}
+
+fn sweep(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> + Clone {
+    // Beyond the range on both sides, to cover MATLAB's unclipped evaluation.
+    let (a, b) = (lo - 0.25 * (hi - lo), hi + 0.25 * (hi - lo));
+    (0..n).map(move |k| a + (b - a) * k as f64 / (n - 1) as f64)
+}
+
+#[test]
+fn two_input_examples_equal_the_fuzzy_crate_over_a_sweep_exactly() {
+    for (file, names) in [("heater.fis", ["temp_error", "trend_K_min", "power"]), ("level_sugeno.fis", ["level", "rate", "valve"])] {
+        let path = example(file);
+        let fis = fuzzy_logic::parse_fis(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let (dir, _, _) = resources(&path, &Fis2FmuOptions::default());
+        let mut r = runner(dir.path());
+        r.initialize(0.0).unwrap();
+        let [i1, i2] = [fis.inputs[0].range, fis.inputs[1].range];
+        let mut n = 0;
+        for x1 in sweep(i1[0], i1[1], 41) {
+            for x2 in sweep(i2[0], i2[1], 41) {
+                r.set_real(names[0], x1);
+                r.set_real(names[1], x2);
+                r.outputs().unwrap();
+                let expected = fis.evaluate(&[x1, x2]).unwrap().outputs[0];
+                assert_eq!(r.real(names[2]), expected, "{file} at ({x1}, {x2})");
+                n += 1;
+            }
+        }
+        assert_eq!(n, 41 * 41);
+        // Out-of-range inputs were evaluated (not rejected) and warned about.
+        assert!(r.ctx.messages.iter().any(|m| m.2.contains("outside its range")), "{file}");
+    }
+}
+
+#[test]
+fn the_xml_guid_is_the_guid_the_instance_computes_and_survives_an_equivalent_replacement() {
+    let path = example("heater.fis");
+    let (dir, iface, xml) = resources(&path, &Fis2FmuOptions::default());
+    let guid = fmi2_export::guid::guid(&iface);
+    assert!(xml.contains(&format!("guid=\"{guid}\"")));
+    let source = InterfaceSource { resource_dir: Some(dir.path()) };
+    let at_instantiate = |d: &Path| {
+        let s = InterfaceSource { resource_dir: Some(d) };
+        fmi2_export::guid::guid(&Interface::from_source::<FisController>(&s).unwrap().0)
+    };
+    assert_eq!(at_instantiate(source.resource_dir.unwrap()), guid);
+    // Same interface, other rules: same GUID, and the model says it evaluates another file.
+    let text = std::fs::read_to_string(dir.path().join("controller.fis")).unwrap();
+    let replaced = text.replace("3 3, 1 (1) : 1", "3 3, 2 (1) : 1");
+    assert_ne!(replaced, text);
+    std::fs::write(dir.path().join("controller.fis"), &replaced).unwrap();
+    assert_eq!(at_instantiate(dir.path()), guid);
+    let r = runner(dir.path());
+    assert!(r.ctx.messages.iter().any(|m| m.2.contains("is not the file fis2fmu packaged")));
+    // Another range: another interface, another GUID (fmi2Instantiate refuses the XML).
+    std::fs::write(dir.path().join("controller.fis"), replaced.replace("Range=[-5 5]", "Range=[-6 6]")).unwrap();
+    assert_ne!(at_instantiate(dir.path()), guid);
+}
+
+#[test]
+fn pd_feeds_the_backward_difference_into_the_second_input_and_gains_scale_exactly() {
+    let path = example("servo_pd.fis");
+    let fis = fuzzy_logic::parse_fis(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let o = Fis2FmuOptions {
+        pd: Some("e".into()),
+        input_gains: vec![("e".into(), -5.0), ("de".into(), -0.05)],
+        output_gains: vec![(None, 60.0)],
+        ..Default::default()
+    };
+    let (dir, iface, _) = resources(&path, &o);
+    assert!(iface.by_name("de").is_none(), "the driven input is not an FMU input");
+    let mut r = runner(dir.path());
+    let h = 1e-3;
+    let e = |k: usize| 0.2 * (k as f64 * 0.37).sin();
+    r.set_real("e", e(0));
+    r.initialize(0.0).unwrap();
+    // First sample: derivative 0.
+    assert_eq!(r.real("u"), 60.0 * fis.evaluate(&[-5.0 * e(0), 0.0]).unwrap().outputs[0]);
+    for k in 1..200 {
+        r.step_to(k as f64 * h).unwrap();
+        r.set_real("e", e(k));
+        r.outputs().unwrap();
+        let t_prev = (k - 1) as f64 * h;
+        let rate = (e(k) - e(k - 1)) / (k as f64 * h - t_prev);
+        let expected = 60.0 * fis.evaluate(&[-5.0 * e(k), -0.05 * rate]).unwrap().outputs[0];
+        assert_eq!(r.real("u"), expected, "k = {k}");
+    }
+}
+
+#[test]
+fn sample_period_holds_the_output_between_samples_and_pi_integrates_the_held_value() {
+    let path = example("level_sugeno.fis");
+    let fis = fuzzy_logic::parse_fis(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let o = Fis2FmuOptions { sample_period: Some(0.01), pi: true, ..Default::default() };
+    let (dir, _, _) = resources(&path, &o);
+    let mut r = runner(dir.path());
+    let h = 1e-3;
+    let level = |k: usize| -1.0 + 0.013 * k as f64;
+    r.set_real("level", level(0));
+    r.set_real("rate", 0.1);
+    r.initialize(0.0).unwrap();
+    let mut integral = 0.0;
+    let mut held = fis.evaluate(&[level(0), 0.1]).unwrap().outputs[0];
+    for k in 1..=60 {
+        integral += h * held;
+        r.step_to(k as f64 * h).unwrap();
+        r.set_real("level", level(k));
+        r.outputs().unwrap();
+        if k % 10 == 0 {
+            // A sample instant: the output is the integral up to now, the new fuzzy value is held.
+            held = fis.evaluate(&[level(k), 0.1]).unwrap().outputs[0];
+            assert!((r.real("valve") - integral).abs() <= 1e-15, "k = {k}");
+        }
+        assert_eq!(r.real("valve_fuzzy"), held, "k = {k}");
+    }
+}
+
+#[test]
+fn a_malformed_fis_stops_with_the_parser_line_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.fis");
+    let text = std::fs::read_to_string(example("heater.fis")).unwrap();
+    std::fs::write(&bad, text.replace("NumMFs=3\nMF1='cold'", "NumMFs=three\nMF1='cold'")).unwrap();
+    let out = dir.path().join("Bad.fmu");
+    let so = dir.path().join("lib.so");
+    std::fs::write(&so, b"x").unwrap();
+    let err = fis2fmu::fis2fmu(&bad, &out, &so, &Fis2FmuOptions::default()).unwrap_err().to_string();
+    let bad_text = std::fs::read_to_string(&bad).unwrap();
+    let expected = fuzzy_logic::parse_fis(&bad_text).unwrap_err();
+    assert_eq!(err, format!("{}: {expected}", bad.display()));
+    // The line of the broken text, counted here independently of the parser.
+    let line = bad_text.lines().position(|l| l == "NumMFs=three").unwrap() + 1;
+    assert!(err.contains(&format!("line {line}:")), "{err}");
+    assert!(!out.exists() && !out.with_extension("part").exists());
+}
+
+#[test]
+fn names_are_made_valid_and_unique_with_the_originals_in_descriptions() {
+    let (_, iface, _) = resources(&example("heater.fis"), &Fis2FmuOptions::default());
+    let input = iface.by_name("trend_K_min").unwrap();
+    assert!(input.description.contains("'trend-K/min'"));
+    assert_eq!(fis2fmu::c_identifier("9 servo-pd"), "_9_servo_pd");
+    assert_eq!(iface.meta.model_identifier, "heater");
+}
