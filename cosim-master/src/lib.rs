@@ -11,7 +11,8 @@
 //!   and algebraic-loop detection;
 //! * [`master`]: initialization and fixed-step stepping (Gauss-Seidel or
 //!   Jacobi), with the exact call sequence documented there;
-//! * [`recorder`]: CSV output.
+//! * [`recorder`]: CSV output;
+//! * [`sweep`]: robustness sweeps (many runs in parallel, per-run metrics).
 //!
 //! The coupling that reproduces the book's Chapter 9 results is the default:
 //! Gauss-Seidel with H = 1 ms (SPEC §6).
@@ -23,6 +24,7 @@ pub mod master;
 pub mod recorder;
 pub mod schedule;
 pub mod ssp;
+pub mod sweep;
 pub mod system;
 pub mod value;
 mod xml;

@@ -24,6 +24,10 @@ enum Command {
     Run(commands::run::RunArgs),
     /// Print an FMU's variables, capabilities and output dependencies.
     Inspect(commands::inspect::InspectArgs),
+    /// Run a system many times with parameters drawn from distributions, in
+    /// parallel, and write one summary row per run (tracking RMS/max, max |u|,
+    /// total variation, divergence).
+    Sweep(commands::sweep::SweepArgs),
     /// Turn a MATLAB .fis rule base into an FMI 2.0 Co-Simulation FMU.
     Fis2fmu(commands::fis2fmu::Fis2FmuArgs),
 }
@@ -33,6 +37,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run(args) => commands::run::run(args),
         Command::Inspect(args) => commands::inspect::run(args),
+        Command::Sweep(args) => commands::sweep::run(args),
         Command::Fis2fmu(args) => {
             return commands::fis2fmu::run(args).map_or_else(
                 |e| {

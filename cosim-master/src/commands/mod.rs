@@ -3,3 +3,4 @@
 pub mod fis2fmu;
 pub mod inspect;
 pub mod run;
+pub mod sweep;
