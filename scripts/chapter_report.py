@@ -251,6 +251,8 @@ def metrics_markdown(rows: list[Row], agree: dict[str, tuple[str, str]],
 
 # ---- figures ---------------------------------------------------------------------------------
 
+#: The 9.2 servo's input has no unit in the book (SPEC 2.1: theta'' = -25 theta' + 133 u + E).
+SERVO_UNIT = "the book gives no unit"
 LOST = " [caption lost in the OCR; from the text and the book's plot program]"
 
 
@@ -302,6 +304,7 @@ def tracking(fig: plt.Figure, ex: Example, res: Result) -> None:
 
 
 def control(unit: str) -> Callable[[plt.Figure, Example, Result], None]:
+    """Book: the control input (9.4: both torques, one panel each), in ``unit``."""
     def draw(fig: plt.Figure, ex: Example, res: Result) -> None:
         axes = _axes(fig, len(ex.controls))
         for i, (ax, col) in enumerate(zip(axes, ex.controls)):
@@ -348,9 +351,10 @@ def switching(fig: plt.Figure, ex: Example, res: Result) -> None:
     oscillation of h (SPEC 5.5) can be seen cycle by cycle."""
     axes = fig.subplots(2, 1, squeeze=False)[:, 0]
     zoom = window(res.time, 0.0, 5.0)
+    t, xs, h = res.time, res["ctrl.xite_sgn_s"], res["ctrl.h"]
     for ax, m, span in ((axes[0], slice(None), "whole run"), (axes[1], zoom, "first 5 s")):
-        ax.plot(res.time[m], res["ctrl.xite_sgn_s"][m], "k", lw=0.8, label="switch part 10.01 sgn(s)")
-        ax.plot(res.time[m], res["ctrl.h"][m], "r", lw=0.8, alpha=0.8, label="fuzzy estimation h")
+        ax.plot(t[m], xs[m], "k", lw=0.8, label="switch part 10.01 sgn(s)")
+        ax.plot(t[m], h[m], "r", lw=0.8, alpha=0.8, label="fuzzy estimation h")
         ax.set_ylabel("h and estimated h (rad/s²)")
         ax.set_xlabel("time (s)")
         ax.grid(alpha=0.3)
@@ -370,10 +374,10 @@ FIGURES = (
     Figure("9.12", "Position tracking using controller with Eq. (9.11)", "9.2-fuzzy", tracking),
     Figure("9.13", "E and estimated K with Eq. (9.11)" + LOST, "9.2-fuzzy",
            gain_and_disturbance),
-    Figure("9.14", "Control input with Eq. (9.11)", "9.2-fuzzy", control("-")),
+    Figure("9.14", "Control input with Eq. (9.11)", "9.2-fuzzy", control(SERVO_UNIT)),
     Figure("9.15", "Position tracking using controller with Eq. (9.7)", "9.2-conventional",
            tracking),
-    Figure("9.16", "Control input with Eq. (9.7)", "9.2-conventional", control("-")),
+    Figure("9.16", "Control input with Eq. (9.7)", "9.2-conventional", control(SERVO_UNIT)),
     Figure("9.18", "Position tracking" + LOST, "9.3-fuzzy", tracking),
     Figure("9.19", "Control input" + LOST, "9.3-fuzzy", control("N")),
     Figure("9.20", "f(x) and f_hat(x)", "9.3-fuzzy", drift),
@@ -444,10 +448,20 @@ def main(argv: list[str] | None = None) -> int:
         if res is None:
             missing.append(f"Fig. {spec.number}: not drawn, it needs {spec.system}")
             continue
-        print(f"chapter_report: {write_figure(spec, res, args.report)}")
+        try:
+            print(f"chapter_report: {write_figure(spec, res, args.report)}")
+        except KeyError as err:  # a result written by an older FMU lacks a column
+            plt.close("all")
+            missing.append(f"Fig. {spec.number}: not drawn, {err.args[0]}")
 
-    rows = [metrics(ex, runs[ex.name]["rust"], communication_step(args.systems, ex.name))
-            for ex in EXAMPLES if "rust" in runs[ex.name]]
+    rows = []
+    for ex in EXAMPLES:
+        if "rust" in runs[ex.name]:
+            try:
+                rows.append(metrics(ex, runs[ex.name]["rust"],
+                                    communication_step(args.systems, ex.name)))
+            except KeyError as err:
+                missing.append(f"{ex.name}: no metrics, {err.args[0]}")
     agree = {ex.name: agreement(runs[ex.name]) for ex in EXAMPLES if runs[ex.name]}
     path = args.report / "metrics.md"
     path.write_text(metrics_markdown(rows, agree, missing))

@@ -222,3 +222,17 @@ def test_missing_system_is_named_with_the_figures_it_costs(chapter, tmp_path):
     text = (tmp_path / "report" / "metrics.md").read_text()
     assert "## Missing" in text and "| 9.3-true-model |" in text
     assert "| 9.3-fuzzy |" not in text.split("## Masters")[0]
+
+
+def test_result_without_a_column_names_it_instead_of_crashing(chapter, tmp_path):
+    results = tmp_path / "results"
+    shutil.copytree(chapter / "results", results)
+    csv = results / "9.2-fuzzy" / "rust.csv"
+    rows = [line.split(",") for line in csv.read_text().splitlines()]
+    k = rows[0].index("ctrl.K")
+    csv.write_text("\n".join(",".join(r[:k] + r[k + 1:]) for r in rows) + "\n")
+    proc = run_report(results, tmp_path / "report")
+    assert proc.returncode == 1
+    assert "Fig. 9.13: not drawn" in proc.stderr and "'ctrl.K'" in proc.stderr
+    assert "9.2-fuzzy: no metrics" in proc.stderr
+    assert (tmp_path / "report" / "fig_9_12.png").is_file()
