@@ -244,9 +244,14 @@ class Master:
 
     def run(self, output: Path, algorithm: str = "gauss-seidel", step: float | None = None,
             stop: float | None = None, overrides: list[str] = (),
-            start: float | None = None, time_base: str = "seconds") -> int:
+            start: float | None = None, time_base: str = "seconds", recorder=None) -> int:
         """Run and write ``output``; returns the number of steps taken. ``time_base="ns"`` uses
-        libcosim's time arithmetic instead of cosim's (see :func:`time_grid_ns`)."""
+        libcosim's time arithmetic instead of cosim's (see :func:`time_grid_ns`).
+
+        ``recorder``, if given, replaces the CSV file (``output`` is then unused): a context
+        manager whose ``row(time, values)`` gets the values of :meth:`columns` at every
+        communication point (``scripts/dask_sweep.py`` computes its metrics so); an exception
+        it raises stops the run, and the instances are still freed."""
         if algorithm not in ALGORITHMS:
             raise MasterError(f"unknown algorithm {algorithm!r} (use one of {ALGORITHMS})")
         order = self.order
@@ -281,7 +286,7 @@ class Master:
             for inst in self.instances:
                 inst.slave.exitInitializationMode()
             self.propagate(order)
-            with CsvWriter(output, self.columns()) as csv_out:
+            with (CsvWriter(output, self.columns()) if recorder is None else recorder) as csv_out:
                 csv_out.row(grid[0], self.record())
                 for k in range(len(grid) - 1):
                     tk, t_next = grid[k], grid[k + 1]
