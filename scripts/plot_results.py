@@ -6,8 +6,9 @@ Reads ``target/results/<system>/{rust,fmpy,libcosim}.csv`` and writes
 * ``target/results/<system>/signals.png``: every recorded signal, the three masters overlaid;
 * ``target/report/9.1-*.png``: the book's figures 9.4 to 9.8 for section 9.1, fuzzy beside
   conventional: tracking (theta against theta_ref = sin t), tracking error, control u, Mu;
-* ``target/report/metrics.md``: per system the tracking metrics (9.1: SPEC 1 figures, over
-  t >= 2 s), the total variation of u, and how far the masters are from each other.
+* ``target/report/masters.md``: per system the tracking metrics (9.1: SPEC 1 figures, over
+  t >= 2 s), the total variation of u, and how far the masters are from each other
+  (scripts/chapter_report.py writes the chapter's own metrics.md and Figs 9.4-9.26).
 """
 
 from __future__ import annotations
@@ -148,7 +149,7 @@ def write_metrics(all_runs: dict[str, dict[str, Result]], path: Path) -> None:
     keys = []
     for r in rows:
         keys += [k for k in r if k not in keys]
-    lines = ["# Metrics", "",
+    lines = ["# Masters side by side", "",
              "Rust master and fmpy: Gauss-Seidel; libcosim: Jacobi (one step of delay per "
              "connection). e_y = y - y_d (SPEC conventions); for 9.1 y_d = sin t is computed "
              "analytically. TV = total variation on the communication grid.", "",
@@ -177,7 +178,7 @@ def main(argv: list[str] | None = None) -> int:
     if fuzzy and conv and "rust" in fuzzy and "rust" in conv:
         for p in figures_9_1(fuzzy["rust"], conv["rust"], args.report):
             print(f"plot_results: {p}")
-    metrics = args.report / "metrics.md"
+    metrics = args.report / "masters.md"
     write_metrics(all_runs, metrics)
     print(f"plot_results: {metrics}")
     return 0
