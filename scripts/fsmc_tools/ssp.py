@@ -8,7 +8,9 @@ connectors, the connections, the parameter bindings (inline ``ssv:ParameterSet``
 
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
 import tempfile
 import zipfile
 import xml.etree.ElementTree as ET
@@ -178,6 +180,7 @@ def locate_ssd(path: str | os.PathLike) -> Path:
     p = Path(path)
     if p.is_file() and p.suffix == ".ssp":
         tmp = Path(tempfile.mkdtemp(prefix=f"{p.stem}-"))
+        atexit.register(shutil.rmtree, tmp, True)
         with zipfile.ZipFile(p) as zf:
             zf.extractall(tmp)
         p = tmp
