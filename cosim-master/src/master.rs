@@ -17,7 +17,8 @@
 //!    `fmi2Set<Type>` call with one value reference;
 //! 4. for each `C_i`: `fmi2EnterInitializationMode`;
 //! 5. propagate: for each connection in `P`: `v = fmi2Get<T>(start)`,
-//!    `fmi2Set<T>(end, v)`;
+//!    `fmi2Set<T>(end, c(v))`, `c` the connection's [`crate::system::Conversion`]
+//!    (identity unless units differ or SSP gives a linear transformation);
 //! 6. for each `C_i`: `fmi2ExitInitializationMode`;
 //! 7. propagate again (as 5); observe at `t0`;
 //! 8. for k = 0..N-1:
@@ -228,7 +229,8 @@ pub fn run_with_parameters(
                 pending.clear();
                 for &l in &order {
                     let link = system.links[l];
-                    pending.push(get(system, &mut instances, link.from)?);
+                    let v = get(system, &mut instances, link.from)?;
+                    pending.push(link.conversion.apply(v));
                 }
                 for (&l, v) in order.iter().zip(&pending) {
                     let link = system.links[l];
@@ -282,6 +284,7 @@ fn propagate(system: &System, instances: &mut [Instance], order: &[usize], t: f6
             )
         };
         let v = get(system, instances, link.from).map_err(|e| annotate(e, &context()))?;
+        let v = link.conversion.apply(v);
         set(system, instances, link.to, &v).map_err(|e| annotate(e, &context()))?;
     }
     Ok(())

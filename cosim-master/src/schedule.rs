@@ -144,6 +144,7 @@ mod tests {
     }
     fn link(a: (usize, usize), b: (usize, usize)) -> Link {
         Link {
+            conversion: crate::system::Conversion::IDENTITY,
             from: port(a.0, a.1),
             to: port(b.0, b.1),
         }

@@ -8,9 +8,14 @@
 //! external `.ssv` (`source`), with an optional `prefix`; the
 //! `ssd:DefaultExperiment` and two tool annotations that carry the step size:
 //! libcosim's `osp:FixedStepAlgorithm baseStepSize` and OMSimulator's
-//! `oms:FixedStepMaster stepSize`. Everything else that would change the
-//! result (nested systems, connections to the system's own connectors,
-//! parameter mappings, other component types) is rejected with a message.
+//! `oms:FixedStepMaster stepSize`; the unit definitions of `ssd:Units`
+//! (`ssc:Unit` with `ssc:BaseUnit` exponents, factor and offset) and, on a
+//! connection, `suppressUnitConversion` and `ssc:LinearTransformation`
+//! (applied by [`crate::system`]). SSP 1.0 connector type elements carry no
+//! start values; start values come from parameter bindings. Everything else
+//! that would change the result (nested systems, connections to the
+//! system's own connectors, parameter mappings, map transformations, other
+//! component types) is rejected with a message.
 
 use std::path::{Path, PathBuf};
 
@@ -38,6 +43,8 @@ pub struct SystemStructure {
     pub connections: Vec<Connection>,
     /// Times and step from `ssd:DefaultExperiment` and the tool annotations.
     pub experiment: Experiment,
+    /// The unit definitions of `ssd:Units`, in document order.
+    pub units: Vec<UnitDefinition>,
     _unpacked: Option<tempfile::TempDir>,
 }
 
@@ -71,6 +78,49 @@ pub struct Connector {
     pub line: usize,
 }
 
+/// One `ssc:Unit` of `ssd:Units`: a name and its SI base-unit exponents, with
+/// `value_SI = factor * value + offset` (SSP 1.0 `ssc:BaseUnit`, the same
+/// definition as FMI 2.0's `BaseUnit`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnitDefinition {
+    /// `name`, as written in connectors' `unit` attributes.
+    pub name: String,
+    /// Exponents of kg, m, s, A, K, mol, cd, rad (in this order).
+    pub exponents: [i32; 8],
+    /// `factor` (default 1).
+    pub factor: f64,
+    /// `offset` (default 0).
+    pub offset: f64,
+    /// Line in the `.ssd`.
+    pub line: usize,
+}
+
+/// The SI base units of [`UnitDefinition::exponents`], in order.
+pub const BASE_UNITS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+
+impl UnitDefinition {
+    /// The base-unit exponents as text, e.g. `kg*m*s^-2`, or `1` when dimensionless.
+    pub fn dimension(&self) -> String {
+        let parts: Vec<String> = BASE_UNITS
+            .iter()
+            .zip(self.exponents)
+            .filter(|(_, e)| *e != 0)
+            .map(|(b, e)| {
+                if e == 1 {
+                    b.to_string()
+                } else {
+                    format!("{b}^{e}")
+                }
+            })
+            .collect();
+        if parts.is_empty() {
+            "1".to_string()
+        } else {
+            parts.join("*")
+        }
+    }
+}
+
 /// One `ssd:Connection`: `start` drives `end`.
 #[derive(Debug, Clone)]
 pub struct Connection {
@@ -82,6 +132,11 @@ pub struct Connection {
     pub end_element: String,
     /// `endConnector`.
     pub end_connector: String,
+    /// `suppressUnitConversion="true"`: the value passes unchanged whatever the units.
+    pub suppress_unit_conversion: bool,
+    /// `(factor, offset)` of an `ssc:LinearTransformation` child: the end gets
+    /// `factor * start + offset` (Real connections only).
+    pub linear_transformation: Option<(f64, f64)>,
     /// Line in the `.ssd`.
     pub line: usize,
 }
@@ -261,6 +316,21 @@ impl SystemStructure {
         }
         experiment.step_size().map_err(err)?;
 
+        let mut units = Vec::new();
+        if let Some(defs) = root.child("Units") {
+            for u in defs.children_named("Unit") {
+                units.push(unit_definition(u).map_err(err)?);
+            }
+        }
+        for (i, u) in units.iter().enumerate() {
+            if units[..i].iter().any(|o| o.name == u.name) {
+                return Err(err(format!(
+                    "line {}: a second ssc:Unit named \"{}\"",
+                    u.line, u.name
+                )));
+            }
+        }
+
         Ok(SystemStructure {
             path: path.to_path_buf(),
             name,
@@ -269,6 +339,7 @@ impl SystemStructure {
             components,
             connections,
             experiment,
+            units,
             _unpacked: None,
         })
     }
@@ -277,6 +348,42 @@ impl SystemStructure {
     pub fn component(&self, name: &str) -> Option<&Component> {
         self.components.iter().find(|c| c.name == name)
     }
+
+    /// The `ssd:Units` definition with this name.
+    pub fn unit(&self, name: &str) -> Option<&UnitDefinition> {
+        self.units.iter().find(|u| u.name == name)
+    }
+}
+
+fn unit_definition(u: &Element) -> std::result::Result<UnitDefinition, String> {
+    let name = need(u, "name")?.to_string();
+    let base = u.child("BaseUnit");
+    let mut exponents = [0i32; 8];
+    let (mut factor, mut offset) = (1.0, 0.0);
+    if let Some(b) = base {
+        for (e, unit) in exponents.iter_mut().zip(BASE_UNITS) {
+            if let Some(v) = b.attr(unit) {
+                *e = v.trim().parse().map_err(|_| {
+                    format!("line {}: {unit}=\"{v}\" is not an integer exponent", b.line)
+                })?;
+            }
+        }
+        factor = real(b, "factor")?.unwrap_or(1.0);
+        offset = real(b, "offset")?.unwrap_or(0.0);
+        if !(factor.is_finite() && factor != 0.0 && offset.is_finite()) {
+            return Err(format!(
+                "line {}: unit \"{name}\" needs a finite non-zero factor and a finite offset",
+                b.line
+            ));
+        }
+    }
+    Ok(UnitDefinition {
+        name,
+        exponents,
+        factor,
+        offset,
+        line: u.line,
+    })
 }
 
 fn need<'a>(el: &'a Element, attr: &str) -> std::result::Result<&'a str, String> {
@@ -447,13 +554,44 @@ fn parameter_set(
 
 fn connection(c: &Element) -> std::result::Result<Connection, String> {
     let get = |a: &str| c.attr(a).unwrap_or("").to_string();
-    let conn = Connection {
+    let mut conn = Connection {
         start_element: get("startElement"),
         start_connector: get("startConnector"),
         end_element: get("endElement"),
         end_connector: get("endConnector"),
+        suppress_unit_conversion: false,
+        linear_transformation: None,
         line: c.line,
     };
+    conn.suppress_unit_conversion = match c.attr("suppressUnitConversion") {
+        None | Some("false") | Some("0") => false,
+        Some("true") | Some("1") => true,
+        Some(other) => {
+            return Err(format!(
+                "line {}: suppressUnitConversion=\"{other}\" is not a boolean (true or false)",
+                c.line
+            ));
+        }
+    };
+    for t in &c.children {
+        match t.local_name() {
+            "LinearTransformation" => {
+                let factor = real(t, "factor")?.unwrap_or(1.0);
+                let offset = real(t, "offset")?.unwrap_or(0.0);
+                conn.linear_transformation = Some((factor, offset));
+            }
+            "MapTransformation"
+            | "BooleanMappingTransformation"
+            | "IntegerMappingTransformation"
+            | "EnumerationMappingTransformation" => {
+                return Err(format!(
+                    "line {}: <{}> on a connection is not supported; only ssc:LinearTransformation is",
+                    t.line, t.name
+                ));
+            }
+            _ => {}
+        }
+    }
     if conn.start_element.is_empty() || conn.end_element.is_empty() {
         return Err(format!(
             "line {}: connection {}.{} -> {}.{} uses a connector of the system itself (empty startElement or endElement); this master does not support system connectors: connect the components directly",

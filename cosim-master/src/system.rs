@@ -19,12 +19,81 @@ pub struct Port {
 }
 
 /// A connection from an output to an input.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Link {
     /// The output that is read.
     pub from: Port,
     /// The input that is set.
     pub to: Port,
+    /// Applied to Real values on the way (identity unless the units differ
+    /// or the connection has an `ssc:LinearTransformation`).
+    pub conversion: Conversion,
+}
+
+impl Link {
+    /// A connection that passes values unchanged.
+    pub fn new(from: Port, to: Port) -> Self {
+        Link {
+            from,
+            to,
+            conversion: Conversion::IDENTITY,
+        }
+    }
+}
+
+/// A linear map `y = factor * x + offset` applied to a Real value as it is
+/// transferred through a connection: a unit conversion (e.g. deg -> rad:
+/// factor pi/180) or an SSP `ssc:LinearTransformation`. Precomputed once per
+/// connection; the identity costs one comparison per transfer.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Conversion {
+    /// Multiplier.
+    pub factor: f64,
+    /// Added after multiplying.
+    pub offset: f64,
+}
+
+impl Conversion {
+    /// `y = x`.
+    pub const IDENTITY: Conversion = Conversion {
+        factor: 1.0,
+        offset: 0.0,
+    };
+
+    /// Whether this is exactly `y = x`.
+    pub fn is_identity(&self) -> bool {
+        self.factor == 1.0 && self.offset == 0.0
+    }
+
+    /// From a value in unit `from` to the same quantity in unit `to`, both
+    /// given as `value_SI = factor * value + offset`:
+    /// `y = (f_from * x + o_from - o_to) / f_to`.
+    pub fn between_units(from: (f64, f64), to: (f64, f64)) -> Self {
+        Conversion {
+            factor: from.0 / to.0,
+            offset: (from.1 - to.1) / to.0,
+        }
+    }
+
+    /// Applies the map to a Real value; other values pass unchanged (a
+    /// connection with a conversion is always between Reals).
+    #[inline]
+    pub fn apply(&self, value: Value) -> Value {
+        match value {
+            Value::Real(x) if !self.is_identity() => Value::Real(self.factor * x + self.offset),
+            other => other,
+        }
+    }
+}
+
+/// What [`System::check_ssp`] found: every error (each one would stop a run)
+/// and warnings (the run is possible but probably not what was meant).
+#[derive(Debug, Default)]
+pub struct Diagnostics {
+    /// Problems that make the system unusable, in file order.
+    pub errors: Vec<Error>,
+    /// Suspicious but legal things, such as an input nothing drives.
+    pub warnings: Vec<String>,
 }
 
 /// A value to set on a component before initialization.
@@ -60,47 +129,199 @@ pub struct System {
 
 impl System {
     /// Loads every FMU of an SSP system and checks its connections, connectors
-    /// and parameter bindings against the FMUs.
+    /// and parameter bindings against the FMUs; the first problem found is the
+    /// error (see [`System::check_ssp`] for all of them at once).
     pub fn from_ssp(ssp: &SystemStructure) -> Result<Self> {
-        let mut system = System {
-            components: Vec::new(),
-            links: Vec::new(),
+        let (system, diagnostics) = Self::check_ssp(ssp);
+        match diagnostics.errors.into_iter().next() {
+            Some(e) => Err(e),
+            None => Ok(system),
+        }
+    }
+
+    /// Loads and checks an SSP system like [`System::from_ssp`], but keeps
+    /// going after a problem and returns all of them, with the system built
+    /// from everything that was correct. Checked: every FMU loads; every
+    /// connector exists in its FMU with the declared type, kind and unit; every
+    /// parameter binding names a parameter of the right type; every connection
+    /// goes from an output to an input of the same type, with compatible units
+    /// (converted linearly when `ssd:Units` defines both) and no second driver.
+    /// Warnings: inputs that no connection drives (they keep their start
+    /// values). Algebraic loops are not checked here (Jacobi can run them): see
+    /// [`System::propagation_order`].
+    pub fn check_ssp(ssp: &SystemStructure) -> (Self, Diagnostics) {
+        let mut system = System::new();
+        let mut d = Diagnostics::default();
+        let at = |line: usize, m: String| {
+            Error::System(format!("{} line {line}: {m}", ssp.path.display()))
         };
+        // index in system.components of each ssp component that loaded
+        let mut loaded: Vec<Option<usize>> = Vec::with_capacity(ssp.components.len());
         for c in &ssp.components {
             if !c.source.is_file() {
-                return Err(Error::System(format!(
+                d.errors.push(Error::System(format!(
                     "component {} (line {} of {}): the FMU {} does not exist",
                     c.name,
                     c.line,
                     ssp.path.display(),
                     c.source.display()
                 )));
+                loaded.push(None);
+                continue;
             }
-            let fmu = Fmu::load(&c.source)?;
-            let index = system.add_component(&c.name, fmu)?;
+            let index =
+                match Fmu::load(&c.source).and_then(|fmu| system.add_component(&c.name, fmu)) {
+                    Ok(i) => i,
+                    Err(e) => {
+                        d.errors.push(e);
+                        loaded.push(None);
+                        continue;
+                    }
+                };
+            loaded.push(Some(index));
             for connector in &c.connectors {
-                system.check_connector(index, connector, &ssp.path)?;
+                if let Err(e) = system.check_connector(index, connector, &ssp.path) {
+                    d.errors.push(e);
+                }
             }
             for p in &c.parameters {
-                system.bind_parameter(index, &p.name, p.value.clone(), &p.origin)?;
+                if let Err(e) = system.bind_parameter(index, &p.name, p.value.clone(), &p.origin) {
+                    d.errors.push(e);
+                }
             }
         }
+        let failed = |name: &str| {
+            ssp.components
+                .iter()
+                .zip(&loaded)
+                .any(|(c, l)| c.name == name && l.is_none())
+        };
         for conn in &ssp.connections {
-            system
-                .connect(
+            if failed(&conn.start_element) || failed(&conn.end_element) {
+                continue; // the component's own error says it all
+            }
+            let conversion = system.connection_conversion(ssp, conn);
+            let result = conversion.and_then(|conversion| {
+                system.connect_converted(
                     &conn.start_element,
                     &conn.start_connector,
                     &conn.end_element,
                     &conn.end_connector,
+                    conversion,
                 )
-                .map_err(|e| match e {
-                    Error::System(m) => {
-                        Error::System(format!("{} line {}: {m}", ssp.path.display(), conn.line))
-                    }
+            });
+            if let Err(e) = result {
+                d.errors.push(match e {
+                    Error::System(m) => at(conn.line, m),
                     other => other,
-                })?;
+                });
+            }
         }
-        Ok(system)
+        for (ci, c) in system.components.iter().enumerate() {
+            let md = c.fmu.description();
+            for (vi, v) in md.variables.iter().enumerate() {
+                let port = Port {
+                    component: ci,
+                    variable: vi,
+                };
+                if v.causality == Causality::Input && !system.links.iter().any(|l| l.to == port) {
+                    let start = v
+                        .start
+                        .as_ref()
+                        .map(|s| format!("its start value {s}"))
+                        .unwrap_or_else(|| "no start value".to_string());
+                    d.warnings.push(format!(
+                        "input {}.{} is not connected: it keeps {start} for the whole run",
+                        c.name, v.name
+                    ));
+                }
+            }
+        }
+        (system, d)
+    }
+
+    /// The unit of `comp.var` as the system sees it: the SSP connector's unit
+    /// if the connector declares one, else the FMU variable's.
+    fn effective_unit<'a>(
+        &'a self,
+        ssp: &'a SystemStructure,
+        comp: &str,
+        var: &str,
+    ) -> Option<&'a str> {
+        let declared = ssp
+            .component(comp)
+            .and_then(|c| c.connectors.iter().find(|k| k.name == var))
+            .and_then(|k| k.unit.as_deref());
+        declared.or_else(|| {
+            let ci = self.components.iter().position(|c| c.name == comp)?;
+            self.components[ci]
+                .fmu
+                .description()
+                .variable(var)?
+                .unit
+                .as_deref()
+        })
+    }
+
+    /// The conversion a connection applies: its `ssc:LinearTransformation` if
+    /// it has one; the identity when `suppressUnitConversion` is set or the
+    /// units are equal or one is unknown; otherwise the linear conversion
+    /// between the two `ssd:Units` definitions, which must exist and have the
+    /// same base-unit exponents.
+    fn connection_conversion(
+        &self,
+        ssp: &SystemStructure,
+        conn: &crate::ssp::Connection,
+    ) -> Result<Conversion> {
+        let name = format!(
+            "connection {}.{} -> {}.{}",
+            conn.start_element, conn.start_connector, conn.end_element, conn.end_connector
+        );
+        if let Some((factor, offset)) = conn.linear_transformation {
+            if !(factor.is_finite() && offset.is_finite()) {
+                return Err(Error::System(format!(
+                    "{name}: ssc:LinearTransformation needs a finite factor and offset"
+                )));
+            }
+            return Ok(Conversion { factor, offset });
+        }
+        if conn.suppress_unit_conversion {
+            return Ok(Conversion::IDENTITY);
+        }
+        let from = self.effective_unit(ssp, &conn.start_element, &conn.start_connector);
+        let to = self.effective_unit(ssp, &conn.end_element, &conn.end_connector);
+        let (Some(from), Some(to)) = (from, to) else {
+            return Ok(Conversion::IDENTITY);
+        };
+        if from == to {
+            return Ok(Conversion::IDENTITY);
+        }
+        let (a, b) = (
+            format!("{}.{}", conn.start_element, conn.start_connector),
+            format!("{}.{}", conn.end_element, conn.end_connector),
+        );
+        match (ssp.unit(from), ssp.unit(to)) {
+            (Some(uf), Some(ut)) if uf.exponents == ut.exponents => Ok(Conversion::between_units(
+                (uf.factor, uf.offset),
+                (ut.factor, ut.offset),
+            )),
+            (Some(uf), Some(ut)) => Err(Error::System(format!(
+                "{name}: unit mismatch, {a} is in {from} ({}) but {b} in {to} ({}): different quantities cannot be converted",
+                uf.dimension(),
+                ut.dimension()
+            ))),
+            (uf, ut) => {
+                let missing: Vec<&str> = [(from, uf.is_none()), (to, ut.is_none())]
+                    .into_iter()
+                    .filter(|(_, m)| *m)
+                    .map(|(u, _)| u)
+                    .collect();
+                Err(Error::System(format!(
+                    "{name}: unit mismatch, {a} is in {from} but {b} in {to}; to convert, define {} in ssd:Units (ssc:Unit with an ssc:BaseUnit giving exponents, factor and offset), or set suppressUnitConversion=\"true\" on the connection",
+                    missing.join(" and ")
+                )))
+            }
+        }
     }
 
     /// An empty system, to build programmatically.
@@ -188,13 +409,41 @@ impl System {
     }
 
     /// Connects output `from_comp.from_var` to input `to_comp.to_var`, checking
-    /// causality, type, unit and that the input has no other driver.
+    /// causality, type, unit (the FMUs' units must be equal when both are
+    /// given) and that the input has no other driver.
     pub fn connect(
         &mut self,
         from_comp: &str,
         from_var: &str,
         to_comp: &str,
         to_var: &str,
+    ) -> Result<()> {
+        let from_c = self.component_index(from_comp)?;
+        let to_c = self.component_index(to_comp)?;
+        let (fv, tv) = (
+            self.variable(self.port(from_c, from_var)?),
+            self.variable(self.port(to_c, to_var)?),
+        );
+        if let (Some(fu), Some(tu)) = (&fv.unit, &tv.unit)
+            && fu != tu
+        {
+            return Err(Error::System(format!(
+                "connection {from_comp}.{from_var} -> {to_comp}.{to_var}: unit mismatch, {from_comp}.{from_var} is in {fu} but {to_comp}.{to_var} in {tu} (connect them in an SSP file whose ssd:Units defines both to convert)"
+            )));
+        }
+        self.connect_converted(from_comp, from_var, to_comp, to_var, Conversion::IDENTITY)
+    }
+
+    /// Connects like [`System::connect`], but with `conversion` applied to
+    /// every transferred value instead of a unit check (the caller has
+    /// resolved the units). A non-identity conversion needs Real variables.
+    pub fn connect_converted(
+        &mut self,
+        from_comp: &str,
+        from_var: &str,
+        to_comp: &str,
+        to_var: &str,
+        conversion: Conversion,
     ) -> Result<()> {
         let from_c = self.component_index(from_comp)?;
         let to_c = self.component_index(to_comp)?;
@@ -228,11 +477,10 @@ impl System {
                 fv.var_type, tv.var_type
             )));
         }
-        if let (Some(fu), Some(tu)) = (&fv.unit, &tv.unit)
-            && fu != tu
-        {
+        if !conversion.is_identity() && fv.var_type != VarType::Real {
             return Err(Error::System(format!(
-                "connection {fname} -> {tname}: unit mismatch, {fname} is in {fu} but {tname} in {tu} (unit conversion is not supported)"
+                "connection {fname} -> {tname}: a unit conversion or linear transformation needs Real variables, but {fname} is {}",
+                fv.var_type
             )));
         }
         if let Some(other) = self.links.iter().find(|l| l.to == to) {
@@ -241,7 +489,11 @@ impl System {
                 self.port_name(other.from)
             )));
         }
-        self.links.push(Link { from, to });
+        self.links.push(Link {
+            from,
+            to,
+            conversion,
+        });
         Ok(())
     }
 
@@ -284,6 +536,14 @@ impl System {
                 c.name,
                 c.kind,
                 v.causality.name()
+            )));
+        }
+        if let (Some(cu), Some(vu)) = (&c.unit, &v.unit)
+            && cu != vu
+        {
+            return Err(at(format!(
+                "connector {}.{} declares unit {cu} but the FMU's variable is in {vu}; declare the FMU's unit (conversions happen on connections)",
+                self.components[component].name, c.name
             )));
         }
         Ok(())
