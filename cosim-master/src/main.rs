@@ -24,6 +24,12 @@ enum Command {
     Run(commands::run::RunArgs),
     /// Print an FMU's variables, capabilities and output dependencies.
     Inspect(commands::inspect::InspectArgs),
+    /// Check a system without running it: list every problem at once.
+    Validate(commands::validate::ValidateArgs),
+    /// Draw signals of a result file over time (PNG or SVG).
+    Plot(commands::plot::PlotArgs),
+    /// Per-signal max and RMS difference of two result files; exit 1 beyond a tolerance.
+    Compare(commands::compare::CompareArgs),
     /// Run a system many times with parameters drawn from distributions, in
     /// parallel, and write one summary row per run (tracking RMS/max, max |u|,
     /// total variation, divergence).
@@ -37,6 +43,9 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run(args) => commands::run::run(args),
         Command::Inspect(args) => commands::inspect::run(args),
+        Command::Validate(args) => commands::validate::run(args),
+        Command::Plot(args) => commands::plot::run(args),
+        Command::Compare(args) => commands::compare::run(args),
         Command::Sweep(args) => commands::sweep::run(args),
         Command::Fis2fmu(args) => {
             return commands::fis2fmu::run(args).map_or_else(

@@ -119,6 +119,88 @@ pub fn run(args: RunArgs) -> Result<()> {
         },
     };
     let mut csv = CsvRecorder::create(&args.output, &system, &columns)?;
-    master::run(&system, &options, &columns, &mut csv)?;
+    let mut observer = progress::Progress::new(&mut csv, start, stop, !args.quiet);
+    master::run(&system, &options, &columns, &mut observer)?;
+    observer.finish();
     csv.finish()
+}
+
+mod progress {
+    //! A progress bar on stderr for runs that take more than a second, drawn
+    //! only when stderr is a terminal (never in pipes, logs or CI).
+
+    use std::io::IsTerminal;
+    use std::time::{Duration, Instant};
+
+    use cosim_master::Result;
+    use cosim_master::master::Observer;
+    use cosim_master::value::Value;
+    use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+    /// The bar's resolution: permille of the simulated interval.
+    const TICKS: u64 = 1000;
+    const SHOW_AFTER: Duration = Duration::from_secs(1);
+
+    /// Forwards observations to `inner` and advances the bar with the
+    /// simulated time.
+    pub struct Progress<'a> {
+        inner: &'a mut dyn Observer,
+        start: f64,
+        span: f64,
+        began: Instant,
+        bar: Option<ProgressBar>,
+        shown: bool,
+    }
+
+    impl<'a> Progress<'a> {
+        /// `enabled` is false for `--quiet`; the bar also stays off when stderr is
+        /// not a terminal.
+        pub fn new(inner: &'a mut dyn Observer, start: f64, stop: f64, enabled: bool) -> Self {
+            let bar = (enabled && std::io::stderr().is_terminal()).then(|| {
+                let bar = ProgressBar::with_draw_target(Some(TICKS), ProgressDrawTarget::hidden());
+                bar.set_style(
+                    ProgressStyle::with_template(
+                        "{elapsed_precise} [{bar:40}] {percent:>3}% t = {msg} s, ETA {eta}",
+                    )
+                    .unwrap_or_else(|_| ProgressStyle::default_bar())
+                    .progress_chars("=> "),
+                );
+                bar
+            });
+            Progress {
+                inner,
+                start,
+                span: (stop - start).max(f64::MIN_POSITIVE),
+                began: Instant::now(),
+                bar,
+                shown: false,
+            }
+        }
+
+        /// Clears the bar.
+        pub fn finish(&self) {
+            if let Some(bar) = &self.bar {
+                bar.finish_and_clear();
+            }
+        }
+    }
+
+    impl Observer for Progress<'_> {
+        fn observe(&mut self, time: f64, values: &[Value]) -> Result<()> {
+            self.inner.observe(time, values)?;
+            if let Some(bar) = &self.bar {
+                if !self.shown && self.began.elapsed() >= SHOW_AFTER {
+                    bar.set_draw_target(ProgressDrawTarget::stderr());
+                    self.shown = true;
+                }
+                let fraction = ((time - self.start) / self.span).clamp(0.0, 1.0);
+                let tick = (fraction * TICKS as f64) as u64;
+                if tick != bar.position() {
+                    bar.set_position(tick);
+                    bar.set_message(format!("{time:.3}"));
+                }
+            }
+            Ok(())
+        }
+    }
 }
