@@ -60,6 +60,18 @@ pub struct EvalReport {
     pub any_rule_fired: bool,
 }
 
+/// The output range (bit patterns of `[lo, hi]`) and the output MF (its key; `None` for a
+/// constant or linear consequent, whose grid row is 0) that a grid row was computed for.
+type RowKey = ([u64; 2], Option<(&'static str, [u64; 4])>);
+
+fn row_key(range: [f64; 2], mf: &OutputMf) -> RowKey {
+    let set = match mf {
+        OutputMf::Set(set) => Some(set.key()),
+        _ => None,
+    };
+    ([range[0].to_bits(), range[1].to_bits()], set)
+}
+
 /// Preallocated scratch space for evaluating one fuzzy system many times
 /// (for example in an FMU's `doStep`) without heap allocation.
 #[derive(Debug, Clone)]
@@ -71,8 +83,13 @@ pub struct Evaluator {
     input_mu: Vec<f64>,
     /// Firing strength of each rule, weight included.
     firing: Vec<f64>,
-    /// Output MF values on the grid, MF after MF, for the current output.
+    /// Output MF values on the grid: one row of grid points per output MF, the MFs of
+    /// output 0 first, then those of output 1, ... They depend only on the output's range
+    /// and the MF, so they are computed once (as `fis.c` does at load) and recomputed only
+    /// for a row whose [`RowKey`] no longer matches the system passed in.
     grid_mu: Vec<f64>,
+    /// What each row of `grid_mu` was computed from (`None`: not computed yet).
+    grid_keys: Vec<Option<RowKey>>,
     /// The aggregated output set on the grid.
     aggregate: Vec<f64>,
     /// Number of inputs of the system the evaluator was built for.
@@ -94,6 +111,7 @@ impl Evaluator {
                 input_mu: Vec::new(),
                 firing: Vec::new(),
                 grid_mu: Vec::new(),
+                grid_keys: Vec::new(),
                 aggregate: Vec::new(),
                 input_count: 0,
             },
@@ -111,18 +129,19 @@ impl Evaluator {
         }
         fis.validate()?;
         let input_mfs: usize = fis.inputs.iter().map(|v| v.mfs.len()).sum();
-        let max_output_mfs = fis.outputs.iter().map(|v| v.mfs.len()).max().unwrap_or(0);
-        let points = if fis.kind == FisKind::Mamdani {
-            options.grid_points
+        let output_mfs: usize = fis.outputs.iter().map(|v| v.mfs.len()).sum();
+        let (points, rows) = if fis.kind == FisKind::Mamdani {
+            (options.grid_points, output_mfs)
         } else {
-            0
+            (0, 0)
         };
         Ok(Self {
             options,
             invalid: None,
             input_mu: vec![0.0; input_mfs],
             firing: vec![0.0; fis.rules.len()],
-            grid_mu: vec![0.0; max_output_mfs * points],
+            grid_mu: vec![0.0; rows * points],
+            grid_keys: vec![None; rows],
             aggregate: vec![0.0; points],
             input_count: fis.inputs.len(),
         })
@@ -225,13 +244,15 @@ impl Evaluator {
 
     fn check_capacity(&self, fis: &Fis) -> Result<(), FuzzyError> {
         let input_mfs: usize = fis.inputs.iter().map(|v| v.mfs.len()).sum();
-        let max_output_mfs = fis.outputs.iter().map(|v| v.mfs.len()).max().unwrap_or(0);
+        let output_mfs: usize = fis.outputs.iter().map(|v| v.mfs.len()).sum();
         let points = self.aggregate.len();
         let fits = fis.inputs.len() == self.input_count
             && input_mfs <= self.input_mu.len()
             && fis.rules.len() <= self.firing.len()
             && (fis.kind == FisKind::Sugeno
-                || (points >= 2 && max_output_mfs * points <= self.grid_mu.len()));
+                || (points >= 2
+                    && output_mfs <= self.grid_keys.len()
+                    && output_mfs * points <= self.grid_mu.len()));
         if fits {
             Ok(())
         } else {
@@ -319,9 +340,15 @@ impl Evaluator {
         let n = self.aggregate.len();
         let lo = var.range[0];
         let step = (var.range[1] - lo) / (n - 1) as f64;
-        // Output MF values on the grid (fis.c computes these once at load).
+        // Output MF values on the grid: fis.c computes these once at load; a row is
+        // recomputed only when the range or the MF it was computed for changed.
+        let first_row: usize = fis.outputs[..m].iter().map(|v| v.mfs.len()).sum();
         for (j, mf) in var.mfs.iter().enumerate() {
-            let row = &mut self.grid_mu[j * n..(j + 1) * n];
+            let key = row_key(var.range, &mf.mf);
+            if self.grid_keys[first_row + j] == Some(key) {
+                continue;
+            }
+            let row = &mut self.grid_mu[(first_row + j) * n..(first_row + j + 1) * n];
             for (k, slot) in row.iter_mut().enumerate() {
                 let x = lo + k as f64 * step;
                 *slot = match &mf.mf {
@@ -329,7 +356,9 @@ impl Evaluator {
                     _ => 0.0,
                 };
             }
+            self.grid_keys[first_row + j] = Some(key);
         }
+        let grid = &self.grid_mu[first_row * n..];
         let mf_count = var.mfs.len();
         for k in 0..n {
             let mut acc: Option<f64> = None;
@@ -339,9 +368,9 @@ impl Evaluator {
                 let mu = if which == 0 || index > mf_count {
                     0.0
                 } else if which > 0 {
-                    self.grid_mu[(index - 1) * n + k]
+                    grid[(index - 1) * n + k]
                 } else {
-                    1.0 - self.grid_mu[(index - 1) * n + k]
+                    1.0 - grid[(index - 1) * n + k]
                 };
                 let implied = imp_op(fis.imp_method, self.firing[r], mu);
                 acc = Some(match acc {

@@ -272,6 +272,27 @@ impl MembershipFunction {
         }
     }
 
+    /// The type and the bit patterns of the parameters, unused slots 0: two functions with
+    /// the same key compute the same value at every `x`, bit for bit (unlike `==`, which
+    /// equates `0.0` and `-0.0`). Allocation-free, for caches of evaluated sets.
+    pub(crate) fn key(&self) -> (&'static str, [u64; 4]) {
+        let b = f64::to_bits;
+        let p = match *self {
+            Self::Trimf { a, b: m, c } | Self::Gbellmf { a, b: m, c } => [b(a), b(m), b(c), 0],
+            Self::Trapmf { a, b: m, c, d } | Self::Pimf { a, b: m, c, d } => {
+                [b(a), b(m), b(c), b(d)]
+            }
+            Self::Gaussmf { sigma, c } => [b(sigma), b(c), 0, 0],
+            Self::Gauss2mf { sig1, c1, sig2, c2 } => [b(sig1), b(c1), b(sig2), b(c2)],
+            Self::Sigmf { a, c } => [b(a), b(c), 0, 0],
+            Self::Dsigmf { a1, c1, a2, c2 } | Self::Psigmf { a1, c1, a2, c2 } => {
+                [b(a1), b(c1), b(a2), b(c2)]
+            }
+            Self::Zmf { a, b: m } | Self::Smf { a, b: m } => [b(a), b(m), 0, 0],
+        };
+        (self.type_name(), p)
+    }
+
     /// The parameters in MATLAB's order (the `[...]` of a `.fis` MF line).
     pub fn params(&self) -> Vec<f64> {
         match *self {
