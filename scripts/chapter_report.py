@@ -192,17 +192,20 @@ def joined(values: list[float]) -> str:
     return " / ".join(fmt(v) for v in values)
 
 
-def agreement(runs: dict[str, Result]) -> tuple[str, str]:
-    """max |rust - fmpy| and max |libcosim - rust| over every column (same grid required)."""
+def agreement(ex: Example, runs: dict[str, Result]) -> tuple[str, str]:
+    """max |rust - fmpy| over every column, and max |libcosim - rust| of the tracked positions
+    (rad; the controls switch with sgn(s), so their pointwise distance says little)."""
 
-    def diff(a: Result | None, b: Result | None) -> str:
+    def diff(a: Result | None, b: Result | None, columns) -> str:
         if a is None or b is None:
             return "not run"
         if a.time.shape != b.time.shape or a.columns.keys() != b.columns.keys():
             return "grids or columns differ"
-        return fmt(max(float(np.max(np.abs(a[c] - b[c]))) for c in a.columns))
+        return fmt(max(float(np.max(np.abs(a[c] - b[c]))) for c in columns(a)))
 
-    return diff(runs.get("rust"), runs.get("fmpy")), diff(runs.get("libcosim"), runs.get("rust"))
+    rust = runs.get("rust")
+    return (diff(rust, runs.get("fmpy"), lambda r: r.columns),
+            diff(runs.get("libcosim"), rust, lambda r: ex.outputs))
 
 
 def metrics_markdown(rows: list[Row], agree: dict[str, tuple[str, str]],
@@ -241,7 +244,8 @@ def metrics_markdown(rows: list[Row], agree: dict[str, tuple[str, str]],
               "fmpy runs Gauss-Seidel like the Rust master (expected equal to 1e-12); libcosim "
               "runs Jacobi (one step of delay per connection), so its distance is a coupling "
               "effect, not an error.", "",
-              "| system | max abs(rust - fmpy) | max abs(libcosim - rust) |", "|---|---|---|"]
+              "| system | max abs(rust - fmpy), every column | max abs(libcosim - rust), "
+              "position (rad) |", "|---|---|---|"]
     for name, (a, b) in agree.items():
         lines.append(f"| {name} | {a} | {b} |")
     if missing:
@@ -462,7 +466,7 @@ def main(argv: list[str] | None = None) -> int:
                                     communication_step(args.systems, ex.name)))
             except KeyError as err:
                 missing.append(f"{ex.name}: no metrics, {err.args[0]}")
-    agree = {ex.name: agreement(runs[ex.name]) for ex in EXAMPLES if runs[ex.name]}
+    agree = {ex.name: agreement(ex, runs[ex.name]) for ex in EXAMPLES if runs[ex.name]}
     path = args.report / "metrics.md"
     path.write_text(metrics_markdown(rows, agree, missing))
     print(f"chapter_report: {path}")
