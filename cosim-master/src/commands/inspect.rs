@@ -88,36 +88,77 @@ fn describe(fmu: &Fmu) -> String {
         "maxOutputDerivativeOrder", cs.max_output_derivative_order
     );
 
-    let _ = writeln!(s, "\nVariables:");
-    let _ = writeln!(
-        s,
-        "  {:<16} {:>4} {:<8} {:<20} {:<11} {:<10} {:<8} {:<14} description",
-        "name", "vr", "type", "causality", "variability", "initial", "unit", "start"
-    );
-    for v in &md.variables {
-        let start = v.start.as_ref().map(|x| x.to_string()).unwrap_or_default();
-        let range = match (&v.min, &v.max) {
-            (None, None) => String::new(),
-            (min, max) => format!(
-                " [{}, {}]",
-                min.as_deref().unwrap_or("-inf"),
-                max.as_deref().unwrap_or("inf")
-            ),
-        };
-        let _ = writeln!(
-            s,
-            "  {:<16} {:>4} {:<8} {:<20} {:<11} {:<10} {:<8} {:<14} {}{}",
-            v.name,
-            v.value_reference,
-            v.var_type.name(),
-            v.causality.name(),
-            v.variability.name(),
-            v.effective_initial().map(|i| i.name()).unwrap_or("-"),
-            v.unit.as_deref().unwrap_or(""),
-            start,
-            v.description.as_deref().unwrap_or(""),
-            range
-        );
+    let _ = writeln!(s, "\nVariables ({}):", md.variables.len());
+    let rows: Vec<[String; 9]> = md
+        .variables
+        .iter()
+        .map(|v| {
+            let range = match (&v.min, &v.max) {
+                (None, None) => String::new(),
+                (min, max) => format!(
+                    "[{}, {}]",
+                    min.as_deref().unwrap_or("-inf"),
+                    max.as_deref().unwrap_or("inf")
+                ),
+            };
+            [
+                v.name.clone(),
+                v.value_reference.to_string(),
+                v.var_type.name().to_string(),
+                v.causality.name().to_string(),
+                v.variability.name().to_string(),
+                v.effective_initial()
+                    .map(|i| i.name())
+                    .unwrap_or("-")
+                    .to_string(),
+                v.unit.clone().unwrap_or_default(),
+                v.start.as_ref().map(|x| x.to_string()).unwrap_or_default(),
+                range,
+            ]
+        })
+        .collect();
+    let header = [
+        "name",
+        "vr",
+        "type",
+        "causality",
+        "variability",
+        "initial",
+        "unit",
+        "start",
+        "range",
+    ];
+    let mut widths = header.map(str::len);
+    for r in &rows {
+        for (w, cell) in widths.iter_mut().zip(r) {
+            *w = (*w).max(cell.chars().count());
+        }
+    }
+    let line = |cells: [&str; 9], description: &str| {
+        let mut l = String::from(" ");
+        for (i, (cell, w)) in cells.iter().zip(widths).enumerate() {
+            if i == 1 {
+                l.push_str(&format!(" {cell:>w$}"));
+            } else {
+                l.push_str(&format!(" {cell:<w$}"));
+            }
+        }
+        format!("{}  {description}", l).trim_end().to_string()
+    };
+    let _ = writeln!(s, "{}", line(header, "description"));
+    for (r, v) in rows.iter().zip(&md.variables) {
+        let cells = [
+            r[0].as_str(),
+            r[1].as_str(),
+            r[2].as_str(),
+            r[3].as_str(),
+            r[4].as_str(),
+            r[5].as_str(),
+            r[6].as_str(),
+            r[7].as_str(),
+            r[8].as_str(),
+        ];
+        let _ = writeln!(s, "{}", line(cells, v.description.as_deref().unwrap_or("")));
     }
     let _ = writeln!(s, "\nOutput dependencies (ModelStructure):");
     for o in md.output_indices() {
