@@ -8,10 +8,13 @@
 //! a child process so that a crash is reported with the sequence that caused it.
 #![deny(missing_docs)]
 
+pub mod checks;
 pub mod child;
+pub mod commands;
 pub mod fmu;
 pub mod host;
 pub mod mutate;
 pub mod rng;
+pub mod runs;
 pub mod sequence;
 pub mod standard;

@@ -47,6 +47,53 @@ enum Cmd {
         #[arg(long)]
         count: u64,
     },
+    /// Hostile values on every parameter and input, and huge steps, for every FMU.
+    Values,
+    /// Mutated .fis rule bases (through the FMUs and parse_fis), SSP files and serialized states.
+    Files {
+        /// Inputs per FMU (states, .fis) and in total (SSP, parse_fis).
+        #[arg(long, default_value_t = 10_000)]
+        per_fmu: u64,
+        #[arg(long, default_value_t = 5)]
+        seed: u64,
+    },
+    /// Eight instances of each FMU on eight threads against a sequential run.
+    Threads {
+        #[arg(long, default_value_t = 200)]
+        steps: usize,
+    },
+    /// Load/instantiate/run/free/unload cycles of each FMU; resident-set growth per cycle.
+    Cycles {
+        #[arg(long, default_value_t = 1000)]
+        cycles: usize,
+        /// Only FMUs whose model identifier contains this.
+        #[arg(long)]
+        fmu: Option<String>,
+    },
+    /// All FMUs loaded in one process at once, interleaved, against each run alone; and
+    /// components passed to the wrong FMU (in a child).
+    TwoFmus,
+    /// (child) Pass a component of FMU `a` to every function of FMU `b`.
+    CrossComponent {
+        #[arg(long)]
+        a: PathBuf,
+        #[arg(long)]
+        b: PathBuf,
+    },
+    /// States serialized here, continued in a child process; foreign, altered and truncated
+    /// states rejected.
+    Portable,
+    /// (child) Restore a state from a file, run steps `from..to`, print the trace as JSON.
+    StateContinue {
+        #[arg(long)]
+        fmu: PathBuf,
+        #[arg(long)]
+        state: PathBuf,
+        #[arg(long)]
+        from: usize,
+        #[arg(long)]
+        to: usize,
+    },
     /// (child) Run one case from a JSON file on one FMU; exit 1 with a JSON finding if it fails.
     RunCase {
         #[arg(long)]
@@ -88,6 +135,14 @@ fn main() {
             println!("{}", serde_json::to_string(&report).expect("json"));
             0
         }
+        Cmd::Values => hostile_host::commands::values(),
+        Cmd::Files { per_fmu, seed } => hostile_host::commands::files(per_fmu, seed),
+        Cmd::Threads { steps } => hostile_host::commands::threads(steps),
+        Cmd::Cycles { cycles, fmu } => hostile_host::commands::cycles(cycles, fmu),
+        Cmd::TwoFmus => hostile_host::commands::two_fmus(),
+        Cmd::CrossComponent { a, b } => hostile_host::commands::cross_component(&a, &b),
+        Cmd::Portable => hostile_host::commands::portable(),
+        Cmd::StateContinue { fmu, state, from, to } => hostile_host::commands::state_continue(&fmu, &state, from, to),
         Cmd::RunCase { fmu, case } => {
             let u = Unpacked::open(&fmu).unwrap_or_else(|e| die(&e));
             let text = std::fs::read_to_string(&case).unwrap_or_else(|e| die(&e.to_string()));

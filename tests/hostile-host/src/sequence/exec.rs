@@ -169,16 +169,18 @@ fn check_bad_instantiate(bin: &Binary, u: &Unpacked, a: &InstantiateArgs) -> Res
         || a.fmu_type != sys::fmi2Type_fmi2CoSimulation
         || matches!(a.callbacks, Callbacks::NullStruct | Callbacks::NullLogger);
     let what = format!("fmi2Instantiate({a:?})");
-    if should_fail != inst.c.is_null() {
+    // An FMU whose interface lives in its resources may refuse a bad resource location.
+    let may_fail = a.resource != Some(u.resource_uri());
+    if should_fail != inst.c.is_null() && !(may_fail && inst.c.is_null()) {
         return fail(None, format!("{what} returned {:p}; lines {lines:?}", inst.c));
     }
-    if should_fail && a.callbacks == Callbacks::Full {
+    if inst.c.is_null() && a.callbacks == Callbacks::Full {
         let e = errors(&lines);
         if e.len() != 1 || !e[0].message.starts_with("fmi2Instantiate") {
             return fail(None, format!("{what}: expected one error line naming fmi2Instantiate, got {lines:?}"));
         }
     }
-    if !should_fail {
+    if !inst.c.is_null() {
         // A usable instance, even without resources or a log buffer.
         inst.initialize(0.0).map_err(|m| Finding { op: None, message: format!("{what}: {m}") })?;
         inst.step(0.0, u.step()).map_err(|m| Finding { op: None, message: format!("{what}: {m}") })?;
@@ -282,7 +284,8 @@ fn state_ptr(k: &Known, s: StateRef) -> (sys::fmi2FMUstate, Option<usize>) {
         },
         StateRef::Null => (std::ptr::null_mut(), None),
         StateRef::Bogus(a) => (a as usize as *mut c_void, None),
-        StateRef::Freed => (k.freed, None),
+        // The allocator may hand a freed address to a later state: then it is live again.
+        StateRef::Freed => (k.freed, k.slots.iter().position(|s| s.as_ref().is_some_and(|s| s.handle == k.freed) && !k.freed.is_null())),
     }
 }
 
@@ -617,6 +620,12 @@ fn run_op(inst: &mut Instance<'_>, u: &Unpacked, vars: &Vars, op: &Op, k: &mut K
         }
     }
     let lines = inst.log.drain();
+    if std::env::var_os("HOSTILE_DEBUG").is_some() {
+        eprintln!("{op:?} -> {status}");
+        for l in &lines {
+            eprintln!("    [{}] {}: {}", l.status, l.category, l.message);
+        }
+    }
     if op.comp() != Comp::Live {
         stats.bad_component += 1;
         if status != ERROR || !lines.is_empty() {
