@@ -427,21 +427,66 @@ impl<M: Model> Instance<M> {
     }
 
     /// Make outputs consistent with the current parameters and inputs before they are read.
+    ///
+    /// If the model fails or computes a Real output or local that is not finite, the values
+    /// are restored to those before the call (so getters in the `Error` state that follows
+    /// read finite values, never a half-computed store) and the call fails.
     fn refresh(&mut self) -> Result<(), Fail> {
         let in_init = self.state == FsmState::InitializationMode;
         if !(in_init || self.state == FsmState::StepComplete) {
             return Ok(());
         }
+        if !(self.needs_outputs || in_init && self.needs_init) {
+            return Ok(());
+        }
+        // No allocation: the backup's buffers are reused.
+        copy_store(&mut self.backup, &self.store);
+        let result = self.recompute(in_init);
+        if result.is_err() {
+            copy_store(&mut self.store, &self.backup);
+        }
+        result
+    }
+
+    fn recompute(&mut self, in_init: bool) -> Result<(), Fail> {
         if in_init && self.needs_init {
             self.call_model(|m, t, s, c| m.initialize(t, s, c))?;
             self.needs_init = false;
             self.needs_outputs = true;
         }
-        if self.needs_outputs {
-            self.call_model(|m, t, s, c| m.outputs(t, s, c))?;
-            self.needs_outputs = false;
+        self.call_model(|m, t, s, c| m.outputs(t, s, c))?;
+        if let Some(values) = self.non_finite() {
+            return Err(Fail::Broken(format!(
+                "{values} at t = {} s with the current parameters and inputs; the values were \
+                 restored to those before the call and not returned (check the parameters and \
+                 inputs, then fmi2Reset)",
+                self.time
+            )));
         }
+        self.needs_outputs = false;
         Ok(())
+    }
+
+    /// `name = value` of every Real output or local that is not finite, or `None`.
+    fn non_finite(&self) -> Option<String> {
+        let finite = |r: &u32| self.store.reals[*r as usize].is_finite();
+        if self.checked_finite.iter().all(finite) {
+            return None;
+        }
+        let values: Vec<String> = self
+            .checked_finite
+            .iter()
+            .filter(|r| !finite(r))
+            .map(|&r| {
+                let v = self.iface.lookup(VarRef {
+                    base: BaseType::Real,
+                    vr: r,
+                });
+                let name = v.map_or("?", |v| v.name.as_str());
+                format!("{name} = {}", self.store.reals[r as usize])
+            })
+            .collect();
+        Some(values.join(", "))
     }
 
     fn variable(&self, base: BaseType, vr: u32) -> Result<&Variable, Fail> {
@@ -778,28 +823,13 @@ impl<M: Model> Instance<M> {
                     copy_store(&mut s.store, &s.backup);
                     return Err(e);
                 }
-                let finite = |r: &u32| s.store.reals[*r as usize].is_finite();
-                if !s.checked_finite.iter().all(finite) {
+                if let Some(values) = s.non_finite() {
                     // Error path only: name every non-finite value, then restore.
-                    let values: Vec<String> = s
-                        .checked_finite
-                        .iter()
-                        .filter(|r| !finite(r))
-                        .map(|&r| {
-                            let v = s.iface.lookup(VarRef {
-                                base: BaseType::Real,
-                                vr: r,
-                            });
-                            let name = v.map_or("?", |v| v.name.as_str());
-                            format!("{name} = {}", s.store.reals[r as usize])
-                        })
-                        .collect();
                     copy_store(&mut s.store, &s.backup);
                     return Err(Fail::Broken(format!(
-                        "{} after the step from {tc} s to {end} s; the step was rejected and \
+                        "{values} after the step from {tc} s to {end} s; the step was rejected and \
                          the values restored to those at {tc} s (reduce the step size or check \
-                         the inputs and parameters)",
-                        values.join(", ")
+                         the inputs and parameters)"
                     )));
                 }
                 s.time = end;
