@@ -360,27 +360,99 @@ impl Evaluator {
         }
         let grid = &self.grid_mu[first_row * n..];
         let mf_count = var.mfs.len();
-        for k in 0..n {
-            let mut acc: Option<f64> = None;
-            for (r, rule) in fis.rules.iter().enumerate() {
-                let which = rule.consequent.get(m).copied().unwrap_or(0);
-                let index = which.unsigned_abs() as usize;
-                let mu = if which == 0 || index > mf_count {
-                    0.0
-                } else if which > 0 {
-                    grid[(index - 1) * n + k]
-                } else {
-                    1.0 - grid[(index - 1) * n + k]
-                };
-                let implied = imp_op(fis.imp_method, self.firing[r], mu);
-                acc = Some(match acc {
-                    None => implied,
-                    Some(a) => agg_op(fis.agg_method, a, implied),
-                });
+        // Rule after rule over the whole grid: at every point the aggregate is still folded
+        // over the rules in order (`agg(agg(imp_1, imp_2), imp_3)`, as fis.c), so the result
+        // is bit-identical to the point-major loop, but the operators are chosen once per
+        // call instead of once per point and rule.
+        let aggregate = &mut self.aggregate[..n];
+        if fis.rules.is_empty() {
+            aggregate.fill(0.0);
+        }
+        for (r, rule) in fis.rules.iter().enumerate() {
+            let which = rule.consequent.get(m).copied().unwrap_or(0);
+            let index = which.unsigned_abs() as usize;
+            let consequent = if which == 0 || index > mf_count {
+                Consequent::Zero
+            } else if which > 0 {
+                Consequent::Set(&grid[(index - 1) * n..index * n])
+            } else {
+                Consequent::NotSet(&grid[(index - 1) * n..index * n])
+            };
+            let w = self.firing[r];
+            match (fis.imp_method, fis.agg_method) {
+                // Implication `imp(weight, mu)` with fis.c's argument order.
+                (ImpMethod::Min, AggMethod::Max) => {
+                    fold_rule(aggregate, r == 0, consequent, |mu| c_min(w, mu), c_max)
+                }
+                (ImpMethod::Min, AggMethod::Sum) => fold_rule(
+                    aggregate,
+                    r == 0,
+                    consequent,
+                    |mu| c_min(w, mu),
+                    |a, b| a + b,
+                ),
+                (ImpMethod::Min, AggMethod::Probor) => {
+                    fold_rule(aggregate, r == 0, consequent, |mu| c_min(w, mu), probor)
+                }
+                (ImpMethod::Prod, AggMethod::Max) => {
+                    fold_rule(aggregate, r == 0, consequent, |mu| w * mu, c_max)
+                }
+                (ImpMethod::Prod, AggMethod::Sum) => {
+                    fold_rule(aggregate, r == 0, consequent, |mu| w * mu, |a, b| a + b)
+                }
+                (ImpMethod::Prod, AggMethod::Probor) => {
+                    fold_rule(aggregate, r == 0, consequent, |mu| w * mu, probor)
+                }
             }
-            self.aggregate[k] = acc.unwrap_or(0.0);
         }
         defuzzify(fis.defuzz_method, &self.aggregate, lo, step, var.midpoint())
+    }
+}
+
+/// A rule's consequent on one output, as grid values.
+#[derive(Clone, Copy)]
+enum Consequent<'a> {
+    /// No set (consequent 0, or an index past the output's sets): mu = 0 everywhere.
+    Zero,
+    /// The set's grid row.
+    Set(&'a [f64]),
+    /// NOT the set: `1 - mu`.
+    NotSet(&'a [f64]),
+}
+
+/// Folds one rule into the aggregate at every grid point: `aggregate[k] = imp(mu_k)` for the
+/// first rule, else `agg(aggregate[k], imp(mu_k))`.
+#[inline(always)]
+fn fold_rule(
+    aggregate: &mut [f64],
+    first: bool,
+    consequent: Consequent<'_>,
+    imp: impl Fn(f64) -> f64 + Copy,
+    agg: impl Fn(f64, f64) -> f64 + Copy,
+) {
+    match consequent {
+        Consequent::Zero => fold_points(aggregate, first, |_| 0.0, imp, agg),
+        Consequent::Set(row) => fold_points(aggregate, first, |k| row[k], imp, agg),
+        Consequent::NotSet(row) => fold_points(aggregate, first, |k| 1.0 - row[k], imp, agg),
+    }
+}
+
+#[inline(always)]
+fn fold_points(
+    aggregate: &mut [f64],
+    first: bool,
+    mu: impl Fn(usize) -> f64,
+    imp: impl Fn(f64) -> f64,
+    agg: impl Fn(f64, f64) -> f64,
+) {
+    if first {
+        for (k, a) in aggregate.iter_mut().enumerate() {
+            *a = imp(mu(k));
+        }
+    } else {
+        for (k, a) in aggregate.iter_mut().enumerate() {
+            *a = agg(*a, imp(mu(k)));
+        }
     }
 }
 
@@ -428,22 +500,6 @@ fn or_op(method: OrMethod, x: f64, y: f64) -> f64 {
     match method {
         OrMethod::Max => c_max(x, y),
         OrMethod::Probor => probor(x, y),
-    }
-}
-
-/// Implication `imp(weight, mu)`, argument order as in `fis.c`.
-fn imp_op(method: ImpMethod, weight: f64, mu: f64) -> f64 {
-    match method {
-        ImpMethod::Min => c_min(weight, mu),
-        ImpMethod::Prod => weight * mu,
-    }
-}
-
-fn agg_op(method: AggMethod, x: f64, y: f64) -> f64 {
-    match method {
-        AggMethod::Max => c_max(x, y),
-        AggMethod::Sum => x + y,
-        AggMethod::Probor => probor(x, y),
     }
 }
 
