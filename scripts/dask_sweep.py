@@ -404,7 +404,7 @@ def write_csv(path: Path, config: Config, results: list[tuple]) -> None:
                       else [format_value(float(v)) for v in summary])
             w.writerow([run, status, *(format_value(float(v)) for v in values), *metric,
                         "" if diverged_at is None else format_value(float(diverged_at)),
-                        message])
+                        " ".join(line.strip() for line in message.splitlines() if line.strip())])
 
 
 def sweep(config: Config, mode: str = "local", scheduler: str | None = None,

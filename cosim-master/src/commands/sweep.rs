@@ -88,6 +88,9 @@ pub struct SweepArgs {
     /// How FMUs exchange values at each communication point.
     #[arg(long, value_enum, default_value = "gauss-seidel")]
     pub algorithm: AlgorithmArg,
+    /// Write only the parameter table (run, then one column per parameter) and run nothing.
+    #[arg(long)]
+    pub dry_run: bool,
     /// Echo FMU warnings to stderr (by default a sweep echoes no FMU messages;
     /// failed runs keep theirs in the CSV).
     #[arg(short, long)]
@@ -156,6 +159,15 @@ pub fn run(args: SweepArgs) -> Result<()> {
         diverge_above: args.diverge_above,
     };
     let columns = sweep.check()?;
+    if args.dry_run {
+        sweep::report::write_plan_csv(&args.output, &sweep.plan)?;
+        println!(
+            "cosim sweep: the parameters of {} runs -> {}",
+            sweep.plan.runs,
+            args.output.display()
+        );
+        return Ok(());
+    }
     let jobs = if args.jobs == 0 {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     } else {
