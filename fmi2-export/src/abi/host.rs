@@ -113,24 +113,41 @@ const MAGIC: u64 = u64::from_le_bytes(*b"rsFMI2cs");
 /// while the memory has not been reused.
 const FREED: u64 = u64::from_le_bytes(*b"rsFMI2xx");
 
+/// One byte per loaded binary: every FMU binary links its own copy of this crate, so the
+/// address of `OWNER` tells the components of this binary from those of another FMU built
+/// with this layer (same [`MAGIC`], different model type or interface), which a host may
+/// pass by mistake when it loads several FMUs.
+static OWNER: u8 = 0;
+
+fn owner() -> usize {
+    std::ptr::from_ref(&OWNER) as usize
+}
+
 /// What `fmi2Component` points to.
 #[repr(C)]
 pub(crate) struct Component<M: Model> {
     magic: u64,
+    /// [`owner`] of the binary that created the component.
+    owner: usize,
     pub(crate) inst: Instance<M>,
 }
 
 impl<M: Model> Component<M> {
     /// A heap-allocated component, as the pointer handed to the host.
     pub(crate) fn into_raw(inst: Instance<M>) -> sys::fmi2Component {
-        Box::into_raw(Box::new(Component { magic: MAGIC, inst })).cast()
+        Box::into_raw(Box::new(Component {
+            magic: MAGIC,
+            owner: owner(),
+            inst,
+        }))
+        .cast()
     }
 }
 
 /// The component behind `c`, if `c` looks like a live component of this layer.
 ///
 /// # Safety
-/// `c` must be NULL or point to readable memory of at least 8 bytes; a pointer returned by
+/// `c` must be NULL or point to readable memory of at least 16 bytes; a pointer returned by
 /// [`Component::into_raw`] and not yet freed passes, and is then borrowed for the duration of
 /// the call (FMI 2.0 forbids overlapping calls on one instance).
 pub(crate) unsafe fn component<'a, M: Model>(
@@ -146,9 +163,16 @@ pub(crate) unsafe fn component<'a, M: Model>(
     if magic != MAGIC {
         return None;
     }
-    // SAFETY: the magic number says this is a live Component created by `into_raw` for this
-    // FMU (one binary exports one model type), and no other reference to it exists during
-    // this call.
+    // SAFETY: the magic number says this is a live Component of some binary built with this
+    // layer, whose second field (repr(C)) is its owner tag.
+    let tag = unsafe { c.cast::<u64>().add(1).cast::<usize>().read() };
+    if tag != owner() {
+        // A component of another FMU: its model type and layout are not ours.
+        return None;
+    }
+    // SAFETY: magic and owner say this is a live Component created by `into_raw` in this
+    // binary (one binary exports one model type), and no other reference to it exists
+    // during this call.
     Some(unsafe { &mut *p })
 }
 

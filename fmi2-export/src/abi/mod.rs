@@ -9,7 +9,8 @@
 //!
 //! The functions here turn C arguments into slices, strings and references (NULL arrays of
 //! non-zero length become errors the instance logs), find the instance behind the component
-//! pointer (checking its magic number; NULL or foreign pointers return `fmi2Error` without
+//! pointer (checking its magic number and that this binary created it; NULL pointers, foreign
+//! pointers and components of other FMUs return `fmi2Error` without
 //! logging, as there is no logger to use), and run the safe [`Instance`] method inside the one
 //! panic trap: a panic is logged in `logStatusFatal`, makes the instance `Fatal` and returns
 //! `fmi2Fatal`; it never unwinds into the host.

@@ -39,3 +39,12 @@ fn every_regression_file_has_a_test() {
         assert!(src.contains(&format!("fn {name}()")), "regressions/{name}.json has no test");
     }
 }
+
+/// A component of one FMU passed to another FMU's functions (both built with this layer,
+/// so the magic number matched) was taken for a component of the second: a segmentation
+/// fault, or, between two FisController binaries, calls silently applied to the other
+/// binary's instance. Now every call returns fmi2Error and the instance is untouched.
+#[test]
+fn component_of_another_fmu_taken_as_own() {
+    support::hostile_host(&["two-fmus"]);
+}
