@@ -59,7 +59,18 @@ fn step_checked(inst: &mut Instance<'_>, vars: &Vars, t0: f64, h: f64, n: usize,
     let vrs = real_vrs(vars);
     let mut t = t0;
     for _ in 0..n {
-        let before = inst.get_reals(&vrs).map_err(|e| format!("{what}: {e}"))?;
+        let mut before = vec![0.0; vrs.len()];
+        // SAFETY: both arrays have vrs.len() elements.
+        let g = unsafe { inst.bin.b.fmi2GetReal(inst.c, vrs.as_ptr(), vrs.len(), before.as_mut_ptr()) } as i32;
+        let lines = inst.log.drain();
+        if g == ERROR {
+            // Outputs that cannot be computed from the values set: refused with a message.
+            one_error(&lines, what)?;
+            return Ok(false);
+        }
+        if g != OK && g != WARNING {
+            return Err(format!("{what}: fmi2GetReal returned {g}: {lines:?}"));
+        }
         check_finite(vars, &before, what)?;
         // SAFETY: a live component.
         let s = unsafe { inst.bin.b.fmi2DoStep(inst.c, t, h, 0) } as i32;
