@@ -200,7 +200,12 @@ pub fn run(args: SweepArgs) -> Result<()> {
         args.output.display()
     );
     for o in outcomes.iter().filter(|o| o.status != Status::Ok).take(5) {
-        println!("  run {} {}: {}", o.run, o.status.name(), o.message.lines().next().unwrap_or(""));
+        println!(
+            "  run {} {}: {}",
+            o.run,
+            o.status.name(),
+            o.message.lines().next().unwrap_or("")
+        );
     }
     Ok(())
 }

@@ -84,9 +84,12 @@ impl MetricSpec {
         let mut c = Vec::new();
         for text in controls {
             unique(text.trim())?;
-            c.push((text.trim().to_string(), numeric(system, text.trim(), "--control")?));
+            c.push((
+                text.trim().to_string(),
+                numeric(system, text.trim(), "--control")?,
+            ));
         }
-        if !(diverge_above > 0.0) {
+        if diverge_above.is_nan() || diverge_above <= 0.0 {
             return Err(Error::Config(format!(
                 "--diverge-above must be positive, not {diverge_above}"
             )));
@@ -134,9 +137,12 @@ fn numeric(system: &System, path: &str, option: &str) -> Result<Port> {
         .map_err(|e| Error::Config(format!("{option} {path}: {e}")))?;
     let v = system.variable(port);
     match v.var_type {
-        crate::value::VarType::String | crate::value::VarType::Boolean => Err(Error::Config(
-            format!("{option} {path}: the variable is {}, not a number", v.var_type),
-        )),
+        crate::value::VarType::String | crate::value::VarType::Boolean => {
+            Err(Error::Config(format!(
+                "{option} {path}: the variable is {}, not a number",
+                v.var_type
+            )))
+        }
         _ => Ok(port),
     }
 }
@@ -248,7 +254,7 @@ impl Observer for Metrics<'_> {
                 None => signal,
             };
             let a = e.abs();
-            if !(a <= spec.diverge_above) {
+            if a.is_nan() || a > spec.diverge_above {
                 let what = format!(
                     "|{} error| = {} > {}",
                     t.label,
@@ -335,13 +341,23 @@ mod tests {
     fn divergence_stops_on_threshold_and_non_finite_values() {
         let s = spec(false);
         let mut m = Metrics::new(&s);
-        m.observe(0.0, &[Value::Real(9.0), Value::Real(0.0)]).unwrap();
-        assert!(m.observe(0.1, &[Value::Real(-10.5), Value::Real(0.0)]).is_err());
+        m.observe(0.0, &[Value::Real(9.0), Value::Real(0.0)])
+            .unwrap();
+        assert!(
+            m.observe(0.1, &[Value::Real(-10.5), Value::Real(0.0)])
+                .is_err()
+        );
         assert_eq!(m.summary().diverged_at, Some(0.1));
         let mut m = Metrics::new(&s);
-        assert!(m.observe(0.0, &[Value::Real(f64::NAN), Value::Real(0.0)]).is_err());
+        assert!(
+            m.observe(0.0, &[Value::Real(f64::NAN), Value::Real(0.0)])
+                .is_err()
+        );
         let mut m = Metrics::new(&s);
-        assert!(m.observe(0.0, &[Value::Real(0.0), Value::Real(f64::INFINITY)]).is_err());
+        assert!(
+            m.observe(0.0, &[Value::Real(0.0), Value::Real(f64::INFINITY)])
+                .is_err()
+        );
         assert!(m.diverged());
     }
 }

@@ -63,14 +63,18 @@ impl Distribution {
             ["uniform", a, b] => {
                 let (low, high) = (number(a)?, number(b)?);
                 if high < low {
-                    return Err(format!("uniform:{a}:{b}: the upper bound is below the lower"));
+                    return Err(format!(
+                        "uniform:{a}:{b}: the upper bound is below the lower"
+                    ));
                 }
                 Ok(Distribution::Uniform { low, high })
             }
             ["normal", m, s] => {
                 let (mean, std) = (number(m)?, number(s)?);
                 if std < 0.0 {
-                    return Err(format!("normal:{m}:{s}: the standard deviation is negative"));
+                    return Err(format!(
+                        "normal:{m}:{s}: the standard deviation is negative"
+                    ));
                 }
                 Ok(Distribution::Normal { mean, std })
             }
@@ -91,7 +95,10 @@ impl Distribution {
 
     /// Whether runs draw random numbers for it.
     pub fn is_random(&self) -> bool {
-        matches!(self, Distribution::Uniform { .. } | Distribution::Normal { .. })
+        matches!(
+            self,
+            Distribution::Uniform { .. } | Distribution::Normal { .. }
+        )
     }
 }
 
@@ -120,14 +127,16 @@ pub fn grid(start: f64, stop: f64, step: f64) -> std::result::Result<Vec<f64>, S
     if start == stop {
         return Ok(vec![start]);
     }
-    if !(step > 0.0) || stop < start {
+    if step.is_nan() || step <= 0.0 || stop < start {
         return Err(format!(
             "grid:{start}:{stop}:{step}: need START <= STOP and a positive STEP"
         ));
     }
     let ratio = (stop - start) / step;
     if ratio > 1e6 {
-        return Err(format!("grid:{start}:{stop}:{step} has more than a million values"));
+        return Err(format!(
+            "grid:{start}:{stop}:{step} has more than a million values"
+        ));
     }
     let mut values = Vec::new();
     if (ratio - ratio.round()).abs() <= 1e-9 * ratio.max(1.0) {
@@ -185,10 +194,7 @@ impl Plan {
         let mut seen = std::collections::HashSet::new();
         for p in &params {
             if !seen.insert(p.name.as_str()) {
-                return Err(Error::Config(format!(
-                    "--param {} is given twice",
-                    p.name
-                )));
+                return Err(Error::Config(format!("--param {} is given twice", p.name)));
             }
         }
         let plan = Plan {
@@ -255,11 +261,17 @@ mod tests {
     fn parses_every_form() {
         assert_eq!(
             Distribution::parse("uniform:0.07:0.13").unwrap(),
-            Distribution::Uniform { low: 0.07, high: 0.13 }
+            Distribution::Uniform {
+                low: 0.07,
+                high: 0.13
+            }
         );
         assert_eq!(
             Distribution::parse("normal:0.5:0.05").unwrap(),
-            Distribution::Normal { mean: 0.5, std: 0.05 }
+            Distribution::Normal {
+                mean: 0.5,
+                std: 0.05
+            }
         );
         assert_eq!(
             Distribution::parse("grid:20:30:5").unwrap(),
@@ -279,7 +291,10 @@ mod tests {
     fn grid_ends_at_stop_and_is_multiplied() {
         // 0.1 + 2*0.1 accumulated is 0.30000000000000004; the last value is stop.
         assert_eq!(grid(0.1, 0.3, 0.1).unwrap(), vec![0.1, 0.2, 0.3]);
-        assert_eq!(grid(0.0, 1.0, 0.3).unwrap(), vec![0.0, 0.3, 0.6, 0.8999999999999999]);
+        assert_eq!(
+            grid(0.0, 1.0, 0.3).unwrap(),
+            vec![0.0, 0.3, 0.6, 0.8999999999999999]
+        );
         assert_eq!(grid(2.0, 2.0, 1.0).unwrap(), vec![2.0]);
     }
 
@@ -300,7 +315,14 @@ mod tests {
             .collect();
         assert_eq!(
             &xz[..6],
-            &[(1.0, 10.0), (2.0, 10.0), (1.0, 20.0), (2.0, 20.0), (1.0, 30.0), (2.0, 30.0)]
+            &[
+                (1.0, 10.0),
+                (2.0, 10.0),
+                (1.0, 20.0),
+                (2.0, 20.0),
+                (1.0, 30.0),
+                (2.0, 30.0)
+            ]
         );
         assert_eq!(&xz[..6], &xz[6..]);
         // The random parameter is drawn per run, not per grid point.

@@ -61,8 +61,12 @@ pub fn histograms(
     );
     let rows = panels.len().div_ceil(COLUMNS).max(1);
     let size = (PANEL.0 * COLUMNS as u32, PANEL.1 * rows as u32 + 40);
-    let draw_err = |e: String| Error::Config(format!("{}: cannot draw the plot: {e}", path.display()));
-    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")) {
+    let draw_err =
+        |e: String| Error::Config(format!("{}: cannot draw the plot: {e}", path.display()));
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+    {
         let root = SVGBackend::new(path, size).into_drawing_area();
         draw(&root, &caption, &panels, rows).map_err(draw_err)?;
         root.present().map_err(|e| draw_err(e.to_string()))
@@ -89,9 +93,7 @@ fn draw<DB: DrawingBackend>(
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     root.fill(&WHITE).map_err(e)?;
     let (title, body) = root.split_vertically(40);
-    title
-        .titled(caption, ("sans-serif", 20))
-        .map_err(e)?;
+    title.titled(caption, ("sans-serif", 20)).map_err(e)?;
     let areas = body.split_evenly((rows, COLUMNS));
     for (panel, area) in panels.iter().zip(areas) {
         histogram(&area, panel).map_err(e)?;
@@ -106,7 +108,9 @@ fn histogram<DB: DrawingBackend>(
     let values = &panel.values;
     let (mut lo, mut hi) = values
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
     if values.is_empty() {
         (lo, hi) = (0.0, 1.0);
     }
@@ -125,12 +129,14 @@ fn histogram<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, ("sans-serif", 15))
         .margin(8)
+        .margin_right(24)
         .x_label_area_size(28)
         .y_label_area_size(40)
         .build_cartesian_2d(lo..hi, 0u32..top + top / 10 + 1)?;
     chart
         .configure_mesh()
         .disable_x_mesh()
+        .light_line_style(TRANSPARENT)
         .x_labels(5)
         .y_desc("runs")
         .draw()?;

@@ -185,7 +185,10 @@ mod tests {
         ];
         for (p, z) in cases {
             let x = inv_normal_cdf(p);
-            assert!((x - z).abs() <= 1e-12 * z.abs().max(1.0), "p={p}: {x} vs {z}");
+            assert!(
+                (x - z).abs() <= 1e-12 * z.abs().max(1.0),
+                "p={p}: {x} vs {z}"
+            );
         }
     }
 }

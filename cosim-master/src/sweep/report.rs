@@ -34,7 +34,13 @@ pub fn row(outcome: &Outcome, metric_columns: usize) -> Vec<String> {
     } else {
         r.extend(outcome.summary.values.iter().map(|v| format_real(*v)));
     }
-    r.push(outcome.summary.diverged_at.map(format_real).unwrap_or_default());
+    r.push(
+        outcome
+            .summary
+            .diverged_at
+            .map(format_real)
+            .unwrap_or_default(),
+    );
     r.push(one_line(&outcome.message));
     r
 }
@@ -86,9 +92,11 @@ pub fn write_csv(
         source,
     };
     let mut w = csv::Writer::from_path(path).map_err(csv_err)?;
-    w.write_record(header(plan, metric_columns)).map_err(csv_err)?;
+    w.write_record(header(plan, metric_columns))
+        .map_err(csv_err)?;
     for o in outcomes {
-        w.write_record(row(o, metric_columns.len())).map_err(csv_err)?;
+        w.write_record(row(o, metric_columns.len()))
+            .map_err(csv_err)?;
     }
     w.flush().map_err(|e| Error::io(path, e))
 }

@@ -95,7 +95,7 @@ struct Loaded {
 
 impl Sweep<'_> {
     fn load(&self) -> Result<Loaded> {
-        let mut system = System::from_ssp(&self.ssp)?;
+        let mut system = System::from_ssp(self.ssp)?;
         for p in &self.fixed {
             system.override_parameter(p)?;
         }
