@@ -31,13 +31,17 @@
 //!      every end. Each connection is one step late, as in libcosim.
 //! 9. for each `C_i`: `fmi2Terminate`, then `fmi2FreeInstance`.
 //!
-//! Observation reads the observed variables in the order given, one
-//! `fmi2Get<T>` each, and only at points with `k % decimate == 0`.
+//! Observation, only at points with `k % decimate == 0`, reads the observed
+//! Real variables of each component with one `fmi2GetReal` (components in
+//! the order they first appear among the observed variables, value
+//! references in the order given), then every other observed variable with
+//! one `fmi2Get<T>` each, in the order given. Getters do not change an FMU's
+//! state, so the values are those of one call per variable.
 
 use crate::error::{Error, Result};
 use crate::fmi::{Instance, LogLevel};
 use crate::system::{Port, System};
-use crate::value::Value;
+use crate::value::{Value, VarType};
 
 /// How outputs are exchanged at a communication point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -190,7 +194,10 @@ pub fn run_with_parameters(
         for (port, value) in overrides.iter().filter(|(p, _)| p.component == ci) {
             let var = &md.variables[port.variable];
             inst.set(var, value).map_err(|e| {
-                annotate(e, &format!("setting {}.{} (run override)", c.name, var.name))
+                annotate(
+                    e,
+                    &format!("setting {}.{} (run override)", c.name, var.name),
+                )
             })?;
         }
     }
@@ -203,7 +210,8 @@ pub fn run_with_parameters(
     }
     propagate(system, &mut instances, &order, options.start)?;
     let mut values = Vec::with_capacity(observed.len());
-    observe(system, &mut instances, observed, &mut values)?;
+    let mut observation = Observation::new(system, observed);
+    observation.read(system, &mut instances, &mut values)?;
     observer.observe(grid[0], &values)?;
 
     let mut pending: Vec<Value> = Vec::with_capacity(system.links.len());
@@ -217,13 +225,13 @@ pub fn run_with_parameters(
             Algorithm::GaussSeidel => {
                 propagate(system, &mut instances, &order, t_next)?;
                 if record {
-                    observe(system, &mut instances, observed, &mut values)?;
+                    observation.read(system, &mut instances, &mut values)?;
                     observer.observe(t_next, &values)?;
                 }
             }
             Algorithm::Jacobi => {
                 if record {
-                    observe(system, &mut instances, observed, &mut values)?;
+                    observation.read(system, &mut instances, &mut values)?;
                     observer.observe(t_next, &values)?;
                 }
                 pending.clear();
@@ -290,17 +298,66 @@ fn propagate(system: &System, instances: &mut [Instance], order: &[usize], t: f6
     Ok(())
 }
 
-fn observe(
-    system: &System,
-    instances: &mut [Instance],
-    observed: &[Port],
-    out: &mut Vec<Value>,
-) -> Result<()> {
-    out.clear();
-    for &p in observed {
-        out.push(get(system, instances, p)?);
+/// How the observed variables are read: the Real ones of each component in one call.
+struct Observation {
+    /// Per component with observed Reals: (component, value references, positions in the
+    /// observed list).
+    reals: Vec<(usize, Vec<u32>, Vec<usize>)>,
+    /// Every other observed variable: (position, port).
+    others: Vec<(usize, Port)>,
+    /// Scratch for one component's Reals.
+    buffer: Vec<f64>,
+}
+
+impl Observation {
+    fn new(system: &System, observed: &[Port]) -> Self {
+        let mut reals: Vec<(usize, Vec<u32>, Vec<usize>)> = Vec::new();
+        let mut others = Vec::new();
+        for (i, &p) in observed.iter().enumerate() {
+            let var = system.variable(p);
+            if var.var_type != VarType::Real {
+                others.push((i, p));
+                continue;
+            }
+            match reals.iter_mut().find(|(c, _, _)| *c == p.component) {
+                Some((_, vrs, at)) => {
+                    vrs.push(var.value_reference);
+                    at.push(i);
+                }
+                None => reals.push((p.component, vec![var.value_reference], vec![i])),
+            }
+        }
+        let longest = reals.iter().map(|(_, v, _)| v.len()).max().unwrap_or(0);
+        Observation {
+            reals,
+            others,
+            buffer: vec![0.0; longest],
+        }
     }
-    Ok(())
+
+    /// Reads every observed variable into `out`, in the order they were requested.
+    fn read(
+        &mut self,
+        system: &System,
+        instances: &mut [Instance],
+        out: &mut Vec<Value>,
+    ) -> Result<()> {
+        out.resize(
+            self.reals.iter().map(|(_, v, _)| v.len()).sum::<usize>() + self.others.len(),
+            Value::Real(0.0),
+        );
+        for (c, vrs, at) in &self.reals {
+            let buffer = &mut self.buffer[..vrs.len()];
+            instances[*c].get_real(vrs, buffer)?;
+            for (&i, &v) in at.iter().zip(buffer.iter()) {
+                out[i] = Value::Real(v);
+            }
+        }
+        for &(i, p) in &self.others {
+            out[i] = get(system, instances, p)?;
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]
