@@ -5,6 +5,7 @@
 //! them ([`crate::value::format_real`]: the shortest text that parses back to
 //! the same number), Integers as integers, Booleans as `1`/`0`, Strings as text (quoted when needed).
 
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
@@ -73,9 +74,16 @@ impl CsvRecorder {
 
 impl Observer for CsvRecorder {
     fn observe(&mut self, time: f64, values: &[Value]) -> Result<()> {
-        self.row.clear();
-        self.row.push(crate::value::format_real(time));
-        self.row.extend(values.iter().map(|v| v.to_string()));
+        // One String per column, reused from row to row: no allocation per value once the
+        // texts have reached their longest length.
+        self.row.resize_with(values.len() + 1, String::new);
+        let (first, rest) = self.row.split_at_mut(1);
+        first[0].clear();
+        let _ = crate::value::write_real(&mut first[0], time);
+        for (text, v) in rest.iter_mut().zip(values) {
+            text.clear();
+            let _ = write!(text, "{v}");
+        }
         self.writer
             .write_record(&self.row)
             .map_err(|source| Error::Csv {

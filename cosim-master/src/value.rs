@@ -1,6 +1,6 @@
 //! FMI 2.0 variable types and values as the master moves them around.
 
-use std::fmt;
+use std::fmt::{self, Write as _};
 
 /// The base type of a scalar variable (FMI 2.0 §2.2.7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -91,7 +91,7 @@ impl fmt::Display for Value {
     /// Booleans as `1`/`0` so that result files stay numeric.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Value::Real(v) => f.write_str(&format_real(*v)),
+            Value::Real(v) => write_real(f, *v),
             Value::Integer(v) => write!(f, "{v}"),
             Value::Boolean(v) => f.write_str(if *v { "1" } else { "0" }),
             Value::String(v) => f.write_str(v),
@@ -106,43 +106,106 @@ impl fmt::Display for Value {
 /// `inf`, `-inf`. So result files of `cosim` and of the project's Python
 /// masters are byte-identical when the numbers are.
 pub fn format_real(v: f64) -> String {
+    let mut s = String::with_capacity(24);
+    // Writing into a String cannot fail.
+    let _ = write_real(&mut s, v);
+    s
+}
+
+/// [`format_real`] written into `out` without allocating (the recorder's hot path: one call
+/// per recorded value).
+pub fn write_real(out: &mut impl fmt::Write, v: f64) -> fmt::Result {
     if v.is_nan() {
-        return "nan".to_string();
+        return out.write_str("nan");
     }
     if v.is_infinite() {
-        return if v > 0.0 { "inf" } else { "-inf" }.to_string();
+        return out.write_str(if v > 0.0 { "inf" } else { "-inf" });
     }
-    let sign = if v.is_sign_negative() { "-" } else { "" };
+    if v.is_sign_negative() {
+        out.write_char('-')?;
+    }
     if v == 0.0 {
-        return format!("{sign}0.0");
+        return out.write_str("0.0");
     }
-    // Rust's `{:e}` gives the shortest round-trip digits: "d.ddde<exp>".
-    let sci = format!("{:e}", v.abs());
-    let (mantissa, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
+    // Rust's `{:e}` gives the shortest round-trip digits: "d.ddde<exp>" (at most 17 digits,
+    // a point and a 4-character exponent).
+    let mut sci = StackText::default();
+    write!(sci, "{:e}", v.abs())?;
+    let text = sci.as_str();
+    let (mantissa, exp) = text.split_once('e').unwrap_or((text, "0"));
     let exp: i32 = exp.parse().unwrap_or(0);
-    let digits: String = mantissa.chars().filter(|c| c.is_ascii_digit()).collect();
+    let mut digit_buf = [0u8; 24];
+    let mut n = 0;
+    for &c in mantissa.as_bytes().iter().filter(|c| c.is_ascii_digit()) {
+        digit_buf[n] = c;
+        n += 1;
+    }
+    // ASCII digits only.
+    let digits = std::str::from_utf8(&digit_buf[..n]).unwrap_or("0");
     if (-4..16).contains(&exp) {
         if exp >= 0 {
             let int_len = exp as usize + 1;
-            let (int_part, frac) = if digits.len() > int_len {
-                (digits[..int_len].to_string(), digits[int_len..].to_string())
+            if digits.len() > int_len {
+                out.write_str(&digits[..int_len])?;
+                out.write_char('.')?;
+                out.write_str(&digits[int_len..])
             } else {
-                (format!("{digits:0<int_len$}"), "0".to_string())
-            };
-            format!("{sign}{int_part}.{frac}")
+                out.write_str(digits)?;
+                for _ in digits.len()..int_len {
+                    out.write_char('0')?;
+                }
+                out.write_str(".0")
+            }
         } else {
-            let zeros = "0".repeat((-exp - 1) as usize);
-            format!("{sign}0.{zeros}{digits}")
+            out.write_str("0.")?;
+            for _ in 0..(-exp - 1) {
+                out.write_char('0')?;
+            }
+            out.write_str(digits)
         }
     } else {
         let (first, rest) = digits.split_at(1);
-        let dot = if rest.is_empty() {
-            String::new()
-        } else {
-            format!(".{rest}")
-        };
+        out.write_str(first)?;
+        if !rest.is_empty() {
+            out.write_char('.')?;
+            out.write_str(rest)?;
+        }
         let esign = if exp < 0 { '-' } else { '+' };
-        format!("{sign}{first}{dot}e{esign}{:02}", exp.abs())
+        write!(out, "e{esign}{:02}", exp.abs())
+    }
+}
+
+/// A fixed buffer for the `{:e}` text of one f64 (at most 24 bytes).
+struct StackText {
+    buf: [u8; 32],
+    len: usize,
+}
+
+impl Default for StackText {
+    fn default() -> Self {
+        StackText {
+            buf: [0; 32],
+            len: 0,
+        }
+    }
+}
+
+impl StackText {
+    fn as_str(&self) -> &str {
+        // Only whole `&str`s are ever copied in.
+        std::str::from_utf8(&self.buf[..self.len]).unwrap_or("")
+    }
+}
+
+impl fmt::Write for StackText {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        let end = self.len + s.len();
+        if end > self.buf.len() {
+            return Err(fmt::Error);
+        }
+        self.buf[self.len..end].copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
     }
 }
 
@@ -175,6 +238,15 @@ mod tests {
         ];
         for (v, expected) in cases {
             assert_eq!(format_real(v), expected, "{v:e}");
+        }
+    }
+
+    /// `write_real` spells every value as `format_real` does (one is built on the other,
+    /// so this pins the Display path used by the recorder).
+    #[test]
+    fn display_spells_reals_as_format_real() {
+        for v in [0.0, -0.0, 1.0, 1e-5, 1234.5, 1e16, 5e-324, -9.643749239819588e-22, f64::NAN] {
+            assert_eq!(Value::Real(v).to_string(), format_real(v));
         }
     }
 
