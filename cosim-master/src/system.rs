@@ -228,7 +228,10 @@ impl System {
                     let start = v
                         .start
                         .as_ref()
-                        .map(|s| format!("its start value {s}"))
+                        .map(|s| match s {
+                            Value::String(text) => format!("its start value \"{text}\""),
+                            other => format!("its start value {other}"),
+                        })
                         .unwrap_or_else(|| "no start value".to_string());
                     d.warnings.push(format!(
                         "input {}.{} is not connected: it keeps {start} for the whole run",

@@ -8,6 +8,16 @@ use cosim_master::fmi::Fmu;
 
 /// Arguments of `cosim inspect`.
 #[derive(Args, Debug)]
+#[command(after_help = "\
+EXAMPLES:
+  cosim inspect target/fmu/InvertedPendulum.fmu
+  cosim inspect systems/9.1-fuzzy/resources/FuzzyEquivalentSMC.fmu | grep output
+
+Prints the model's identity (name, GUID, generating tool, default experiment),
+its Co-Simulation capabilities, every variable (value reference, type,
+causality, variability, initial, unit, start, range, description) and, for each
+output, the inputs it depends on directly (ModelStructure): an output with
+inputs there is direct feedthrough and is read after those inputs are set.")]
 pub struct InspectArgs {
     /// The FMU (.fmu archive or unpacked folder).
     pub fmu: PathBuf,

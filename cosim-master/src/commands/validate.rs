@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use cosim_master::ssp::SystemStructure;
+use cosim_master::value::format_real;
 use cosim_master::{Error, Result, System};
 
 use super::run::AlgorithmArg;
@@ -85,8 +86,8 @@ pub fn run(args: ValidateArgs) -> Result<()> {
             "note: {} -> {} converts: y = {} * x + {}",
             system.port_name(l.from),
             system.port_name(l.to),
-            l.conversion.factor,
-            l.conversion.offset
+            format_real(l.conversion.factor),
+            format_real(l.conversion.offset)
         );
     }
     let (ne, nw) = (diagnostics.errors.len(), diagnostics.warnings.len());
