@@ -1094,6 +1094,11 @@ impl<M: Model> Instance<M> {
             let handle = state.ok_or_else(|| "FMUstate is NULL".to_string())?;
             let snap = fmu_state::deserialize(bytes?, &s.guid, &s.iface)
                 .map_err(|e| Fail::Rejected(e.to_string()))?;
+            check_snapshot(&snap, &s.iface).map_err(|m| {
+                Fail::Rejected(format!(
+                    "serialized FMU state holds a value this FMU never produces: {m}"
+                ))
+            })?;
             if handle.is_null() {
                 let b = Box::new(snap);
                 *handle = Self::handle(&b);
@@ -1105,4 +1110,45 @@ impl<M: Model> Instance<M> {
             Ok(())
         })
     }
+}
+
+/// What a well-formed state (checksum right) may still get wrong if it was not written by
+/// this FMU: times and values must be finite, parameters and inputs within their declared
+/// range, as `fmi2SetupExperiment` and `fmi2SetReal`/`fmi2SetInteger` would require.
+fn check_snapshot(snap: &Snapshot, iface: &Interface) -> Result<(), String> {
+    let times = [
+        ("time", snap.time),
+        ("last successful time", snap.last_successful_time),
+        ("start time", snap.setup.start_time),
+    ];
+    for (what, t) in times {
+        if !t.is_finite() {
+            return Err(format!("{what} = {t}"));
+        }
+    }
+    if let Some(t) = snap.setup.stop_time.filter(|t| !t.is_finite()) {
+        return Err(format!("stop time = {t}"));
+    }
+    if let Some(t) = snap.setup.tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
+        return Err(format!("tolerance = {t}"));
+    }
+    for v in &iface.variables {
+        let settable = matches!(v.causality, Causality::Parameter | Causality::Input);
+        match v.base_type() {
+            BaseType::Real => {
+                let x = snap.store.reals[v.vr as usize];
+                if !x.is_finite() {
+                    return Err(format!("{} = {x}", v.name));
+                }
+                if settable {
+                    rules::check_real(v, x)?;
+                }
+            }
+            BaseType::Integer if settable => {
+                rules::check_integer(v, snap.store.integers[v.vr as usize])?;
+            }
+            _ => {}
+        }
+    }
+    Ok(())
 }

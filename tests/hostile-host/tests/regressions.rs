@@ -48,3 +48,12 @@ fn every_regression_file_has_a_test() {
 fn component_of_another_fmu_taken_as_own() {
     support::hostile_host(&["two-fmus"]);
 }
+
+/// A serialized state with a recomputed checksum and a NaN (or out-of-range parameter)
+/// inside was accepted by fmi2DeSerializeFMUstate and its NaN returned by fmi2GetReal with
+/// fmi2OK. Now such a state is rejected naming the value (mutations #69 and #115 of seed 5
+/// were the first to find it).
+#[test]
+fn resealed_state_with_nan_accepted() {
+    support::hostile_host(&["files", "--per-fmu", "200"]);
+}
