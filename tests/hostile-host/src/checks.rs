@@ -265,7 +265,12 @@ pub fn hostile_fis(bin: &Binary, u: &Unpacked, n: u64, seed: u64) -> Result<Opti
                 Err(m) => {
                     tally.rejected += 1;
                     if let Some(e) = &expected {
-                        if !m.contains(e.as_str()) && !m.contains("UTF-8") && !m.contains("utf-8") {
+                        // `m` shows the log lines with Debug escapes (control characters).
+                        // The layer writes NUL as `\0` in messages for C.
+                        let e = e.replace('\0', "\\0");
+                        let escaped = format!("{e:?}");
+                        let escaped = &escaped[1..escaped.len() - 1];
+                        if !m.contains(e.as_str()) && !m.contains(escaped) && !m.contains("UTF-8") && !m.contains("utf-8") {
                             return Err(format!("{what}: initialization failed without the parser's message {e:?}: {m}"));
                         }
                     }
