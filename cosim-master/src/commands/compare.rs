@@ -193,7 +193,7 @@ pub fn run(args: CompareArgs) -> Result<()> {
     print!("{}", table(&rows));
     let failed: Vec<&str> = rows
         .iter()
-        .filter(|r| !(r.max_abs <= r.allowed))
+        .filter(|r| r.max_abs > r.allowed) // max_abs is never NaN
         .map(|r| r.name.as_str())
         .collect();
     if failed.is_empty() {
@@ -248,10 +248,9 @@ fn same_grid(a: &Table, b: &Table) -> Result<()> {
 fn difference(name: &str, time: &[f64], x: &[f64], y: &[f64], tol: f64, rtol: f64) -> Row {
     let (mut max_abs, mut at, mut sum_sq, mut scale) = (0.0f64, time[0], 0.0f64, 0.0f64);
     for ((&t, &a), &b) in time.iter().zip(x).zip(y) {
-        let d = if a.is_nan() && b.is_nan() {
+        // NaN against NaN and equal infinities count as equal
+        let d = if (a.is_nan() && b.is_nan()) || a == b {
             0.0
-        } else if a == b {
-            0.0 // also equal infinities
         } else {
             (a - b).abs()
         };
