@@ -122,10 +122,7 @@ fn conversion_between_units() {
     assert_eq!(k_to_c.apply(Value::Real(0.0)), Value::Real(-273.15));
     // the identity passes values bit for bit, and never touches non-Reals
     assert!(Conversion::between_units(rad, rad).is_identity());
-    assert_eq!(
     assert!(matches!(Conversion::IDENTITY.apply(Value::Real(-0.0)),
         Value::Real(x) if x.to_bits() == (-0.0f64).to_bits()));
-        Value::Real(-0.0)
-    );
     assert_eq!(c.apply(Value::Integer(3)), Value::Integer(3));
 }
