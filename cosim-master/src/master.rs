@@ -102,34 +102,73 @@ impl Observer for MemoryObserver {
 /// N is `(stop-start)/step` rounded when it is within 1e-9 of an integer, and
 /// rounded up otherwise (the last step is then shorter than `step`).
 pub fn time_grid(start: f64, stop: f64, step: f64) -> Result<Vec<f64>> {
-    if !(step > 0.0 && step.is_finite()) {
-        return Err(Error::Config(format!(
-            "the step size must be a positive number, not {step}"
-        )));
+    let grid = TimeGrid::new(start, stop, step)?;
+    Ok((0..=grid.steps()).map(|k| grid.at(k)).collect())
+}
+
+/// The points of [`time_grid`] without storing them, so a run's memory does not grow with
+/// its number of steps: `at(k)` is `start + k*step` for `k < N` and `stop` for `k = N`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimeGrid {
+    start: f64,
+    step: f64,
+    stop: f64,
+    steps: usize,
+}
+
+impl TimeGrid {
+    /// The grid from `start` to `stop` (s) with step `step` (s); N as for [`time_grid`].
+    pub fn new(start: f64, stop: f64, step: f64) -> Result<Self> {
+        Self::checked(start, stop, step)
     }
-    if stop.partial_cmp(&start) != Some(std::cmp::Ordering::Greater)
-        || !start.is_finite()
-        || !stop.is_finite()
-    {
-        return Err(Error::Config(format!(
-            "the stop time ({stop}) must be after the start time ({start})"
-        )));
+
+    /// Number of steps N (the points are `t_0..t_N`).
+    pub fn steps(&self) -> usize {
+        self.steps
     }
-    let ratio = (stop - start) / step;
-    let n = if (ratio - ratio.round()).abs() <= 1e-9 * ratio.max(1.0) {
-        ratio.round()
-    } else {
-        ratio.ceil()
-    };
-    if n > 1e9 {
-        return Err(Error::Config(format!(
-            "{n} steps of {step} s from {start} to {stop} s is too many"
-        )));
+
+    /// The communication point `t_k`, s.
+    pub fn at(&self, k: usize) -> f64 {
+        if k >= self.steps {
+            self.stop
+        } else {
+            self.start + k as f64 * self.step
+        }
     }
-    let n = (n as usize).max(1);
-    let mut grid: Vec<f64> = (0..n).map(|k| start + k as f64 * step).collect();
-    grid.push(stop);
-    Ok(grid)
+
+    fn checked(start: f64, stop: f64, step: f64) -> Result<Self> {
+        if !(step > 0.0 && step.is_finite()) {
+            return Err(Error::Config(format!(
+                "the step size must be a positive number, not {step}"
+            )));
+        }
+        if stop.partial_cmp(&start) != Some(std::cmp::Ordering::Greater)
+            || !start.is_finite()
+            || !stop.is_finite()
+        {
+            return Err(Error::Config(format!(
+                "the stop time ({stop}) must be after the start time ({start})"
+            )));
+        }
+        let ratio = (stop - start) / step;
+        let n = if (ratio - ratio.round()).abs() <= 1e-9 * ratio.max(1.0) {
+            ratio.round()
+        } else {
+            ratio.ceil()
+        };
+        if n > 1e9 {
+            return Err(Error::Config(format!(
+                "{n} steps of {step} s from {start} to {stop} s is too many"
+            )));
+        }
+        let n = (n as usize).max(1);
+        Ok(TimeGrid {
+            start,
+            step,
+            stop,
+            steps: n,
+        })
+    }
 }
 
 /// Runs `system` with `options`, observing `observed` variables.
@@ -170,7 +209,7 @@ pub fn run_with_parameters(
         (Algorithm::GaussSeidel, Err(e)) => return Err(e),
     };
     let decimate = options.decimate.max(1);
-    let grid = time_grid(options.start, options.stop, options.step)?;
+    let grid = TimeGrid::new(options.start, options.stop, options.step)?;
     let mut instances = Vec::with_capacity(system.components.len());
     for c in &system.components {
         instances.push(c.fmu.instantiate(&c.name, options.log_level)?);
@@ -212,11 +251,11 @@ pub fn run_with_parameters(
     let mut values = Vec::with_capacity(observed.len());
     let mut observation = Observation::new(system, observed);
     observation.read(system, &mut instances, &mut values)?;
-    observer.observe(grid[0], &values)?;
+    observer.observe(grid.at(0), &values)?;
 
     let mut pending: Vec<Value> = Vec::with_capacity(system.links.len());
-    for k in 0..grid.len() - 1 {
-        let (t, t_next) = (grid[k], grid[k + 1]);
+    for k in 0..grid.steps() {
+        let (t, t_next) = (grid.at(k), grid.at(k + 1));
         for inst in &mut instances {
             inst.do_step(t, t_next - t)?;
         }
