@@ -17,7 +17,7 @@ summarised the same way):
   thread: master (FMUs loaded once, ``run_with_parameters`` per run) and floor, all 1,000
   runs; fmpy and libcosim on the first ``--py-sweep-runs`` of the same runs, scaled to 1,000;
 * **per FMU** (``fsmc-bench fmu-calls``): load, instantiate, fmi2DoStep with inputs set;
-* **peak memory** (``ru_maxrss`` = VmHWM of the ``cosim run`` process) of 10^5 and 10^6 steps
+* **peak memory** (VmHWM of the ``cosim run`` process, via ``/usr/bin/time``) of 10^5 and 10^6 steps
   recorded with ``--decimate 1000``.
 
 Run from the repository root after ``scripts/build-fmus``, with a Python that has fmpy and
@@ -147,17 +147,33 @@ def libcosim_sweep(runs: int, stop: float) -> float:
 
 
 def wall(cmd: list[str]) -> tuple[float, int]:
-    """(wall seconds, peak RSS in KiB) of one child process."""
-    t = time.perf_counter()
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE)
-    _, status, usage = os.wait4(proc.pid, 0)
-    elapsed = time.perf_counter() - t
-    proc.returncode = os.waitstatus_to_exitcode(status)
-    err = proc.stderr.read().decode() if proc.stderr else ""
-    if proc.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}): {err}")
-    return elapsed, usage.ru_maxrss
+    """(wall seconds, peak RSS in KiB) of one child process.
+
+    The peak comes from ``/usr/bin/time -f %M`` (VmHWM of the program after its exec): the
+    ``ru_maxrss`` that ``os.wait4`` reports would include the pages the child inherited from
+    this Python process before exec (about 60 MiB with fmpy and libcosim loaded). Without
+    /usr/bin/time, the peak is VmHWM polled from /proc/<pid>/status while the child runs."""
+    gnu_time = Path("/usr/bin/time")
+    with tempfile.NamedTemporaryFile("r", suffix=".rss") as rss:
+        full = [str(gnu_time), "-f", "%M", "-o", rss.name, *cmd] if gnu_time.exists() else cmd
+        t = time.perf_counter()
+        proc = subprocess.Popen(full, cwd=ROOT, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE)
+        polled = 0
+        while proc.poll() is None and not gnu_time.exists():
+            try:
+                for line in Path(f"/proc/{proc.pid}/status").read_text().splitlines():
+                    if line.startswith("VmHWM:"):
+                        polled = max(polled, int(line.split()[1]))
+            except (OSError, ValueError):
+                pass
+            time.sleep(0.02)
+        err = proc.communicate()[1].decode()
+        elapsed = time.perf_counter() - t
+        if proc.returncode != 0:
+            raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}): {err}")
+        peak = int(rss.read().strip().splitlines()[-1]) if gnu_time.exists() else polled
+    return elapsed, peak
 
 
 def python_available() -> str | None:
