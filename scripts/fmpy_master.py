@@ -34,6 +34,7 @@ import math
 import shutil
 import sys
 import tempfile
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -161,6 +162,8 @@ class Master:
         self.by_name = {i.name: i for i in self.instances}
         self.connections = self._resolve_connections()
         self.order = self._dependency_order()
+        # (end component, end variable) -> (factor, offset); empty when nothing converts
+        self.conversions = unit_conversions(self.system.ssd_path, self.connections)
 
     # --- wiring ---------------------------------------------------------------------------------
     def _resolve_connections(self):
@@ -222,8 +225,18 @@ class Master:
         return [i.get(v) for i in self.instances for v in i.outputs]
 
     def propagate(self, order) -> None:
+        if self.conversions:
+            for src, sv, dst, dv in order:
+                dst.set(dv, self.converted(dst, dv, src.get(sv)))
+            return
         for src, sv, dst, dv in order:
             dst.set(dv, src.get(sv))
+
+    def converted(self, dst, dv, value):
+        """``value`` on its way to ``dst.dv``: ``factor*value + offset`` for a converting
+        connection (unit conversion or ssc:LinearTransformation), else unchanged."""
+        c = self.conversions.get((dst.name, dv.name))
+        return value if c is None else c[0] * value + c[1]
 
     def _parameters(self, overrides: list[str]) -> list[tuple[Instance, object, object]]:
         """(instance, variable, value) in the order cosim sets them: component by component
@@ -303,6 +316,8 @@ class Master:
                         csv_out.row(t_next, self.record())
                         pending = [src.get(sv) for src, sv, _, _ in order]
                         for (_, _, dst, dv), value in zip(order, pending):
+                            if self.conversions:
+                                value = self.converted(dst, dv, value)
                             dst.set(dv, value)
             for inst in self.instances:
                 inst.slave.terminate()
@@ -310,6 +325,62 @@ class Master:
             for inst in started:
                 inst.slave.freeInstance()
         return len(grid) - 1
+
+
+_BASE_UNITS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
+
+
+def unit_conversions(ssd_path: Path, connections) -> dict[tuple[str, str], tuple[float, float]]:
+    """The linear maps of the connections that change values, as cosim applies them
+    (docs/master-cli.md, "Units and conversion"): an ``ssc:LinearTransformation`` is used as
+    given; ``suppressUnitConversion="true"`` passes values unchanged; otherwise the units of the
+    two ends (the connector's ``unit`` if the .ssd declares one, else the FMU variable's) are
+    converted with the ``ssd:Units`` definitions, ``y = (f_from*x + o_from - o_to)/f_to``, when
+    they differ. Units that differ and cannot be converted are a MasterError."""
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon"}
+    root = ET.parse(ssd_path).getroot()
+    units = {}
+    for u in root.findall("ssd:Units/ssc:Unit", ns):
+        b = u.find("ssc:BaseUnit", ns)
+        get = (lambda a, d: b.get(a, d)) if b is not None else (lambda a, d: d)
+        units[u.get("name")] = (tuple(int(get(k, "0")) for k in _BASE_UNITS),
+                                float(get("factor", "1")), float(get("offset", "0")))
+    declared = {}
+    for comp in root.iter(f"{{{ns['ssd']}}}Component"):
+        for c in comp.findall("ssd:Connectors/ssd:Connector", ns):
+            typ = next(iter(c), None)
+            if typ is not None and typ.get("unit"):
+                declared[(comp.get("name"), c.get("name"))] = typ.get("unit")
+    elements = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"),
+                 c.get("endConnector")): c
+                for c in root.iter(f"{{{ns['ssd']}}}Connection")}
+
+    def unit_of(inst, v):
+        if (inst.name, v.name) in declared:
+            return declared[(inst.name, v.name)]
+        return v.unit or getattr(getattr(v, "declaredType", None), "unit", None)
+
+    out = {}
+    for src, sv, dst, dv in connections:
+        el = elements.get((src.name, sv.name, dst.name, dv.name))
+        name = f"connection {src.name}.{sv.name} -> {dst.name}.{dv.name}"
+        lin = el.find("ssc:LinearTransformation", ns) if el is not None else None
+        if lin is not None:
+            out[(dst.name, dv.name)] = (float(lin.get("factor", "1")), float(lin.get("offset", "0")))
+            continue
+        if el is not None and el.get("suppressUnitConversion") in ("true", "1"):
+            continue
+        a, b = unit_of(src, sv), unit_of(dst, dv)
+        if a is None or b is None or a == b:
+            continue
+        if a not in units or b not in units or units[a][0] != units[b][0]:
+            raise MasterError(f"{name}: unit mismatch, {src.name}.{sv.name} is in {a} but "
+                              f"{dst.name}.{dv.name} in {b}, and ssd:Units does not define a "
+                              f"linear conversion between them")
+        (_, fa, oa), (_, fb, ob) = units[a], units[b]
+        out[(dst.name, dv.name)] = (fa / fb, (oa - ob) / fb)
+    return out
 
 
 def time_grid(start: float, stop: float, step: float) -> list[float]:

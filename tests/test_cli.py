@@ -41,9 +41,10 @@ class Source(Fmi2Slave):
         self.register_variable(String("s", **par))
         self.register_variable(Real("y", causality=Fmi2Causality.output,
                                     getter=lambda: self.r + self.slope * self.t))
-        self.register_variable(Integer("yi", causality=Fmi2Causality.output, getter=lambda: self.i))
-        self.register_variable(Boolean("yb", causality=Fmi2Causality.output, getter=lambda: self.b))
-        self.register_variable(String("ys", causality=Fmi2Causality.output, getter=lambda: self.s))
+        out = dict(causality=Fmi2Causality.output, variability=Fmi2Variability.discrete)
+        self.register_variable(Integer("yi", getter=lambda: self.i, **out))
+        self.register_variable(Boolean("yb", getter=lambda: self.b, **out))
+        self.register_variable(String("ys", getter=lambda: self.s, **out))
 
     def do_step(self, t, h):
         self.t = t + h
@@ -51,7 +52,7 @@ class Source(Fmi2Slave):
 '''
 
 ECHO = '''
-from pythonfmu import Fmi2Slave, Fmi2Causality, Real, Integer, Boolean, String
+from pythonfmu import Fmi2Slave, Fmi2Causality, Fmi2Variability, Real, Integer, Boolean, String
 
 class Echo(Fmi2Slave):
     """Copies each input to an output (direct feedthrough)."""
@@ -59,13 +60,49 @@ class Echo(Fmi2Slave):
         super().__init__(**kwargs)
         self.x, self.xi, self.xb, self.xs = 0.0, 0, False, ""
         self.register_variable(Real("x", causality=Fmi2Causality.input))
-        self.register_variable(Integer("xi", causality=Fmi2Causality.input))
-        self.register_variable(Boolean("xb", causality=Fmi2Causality.input))
-        self.register_variable(String("xs", causality=Fmi2Causality.input))
+        inp = dict(causality=Fmi2Causality.input, variability=Fmi2Variability.discrete)
+        out = dict(causality=Fmi2Causality.output, variability=Fmi2Variability.discrete)
+        self.register_variable(Integer("xi", **inp))
+        self.register_variable(Boolean("xb", **inp))
+        self.register_variable(String("xs", **inp))
         self.register_variable(Real("y", causality=Fmi2Causality.output, getter=lambda: self.x))
-        self.register_variable(Integer("yi", causality=Fmi2Causality.output, getter=lambda: self.xi))
-        self.register_variable(Boolean("yb", causality=Fmi2Causality.output, getter=lambda: self.xb))
-        self.register_variable(String("ys", causality=Fmi2Causality.output, getter=lambda: self.xs))
+        self.register_variable(Integer("yi", getter=lambda: self.xi, **out))
+        self.register_variable(Boolean("yb", getter=lambda: self.xb, **out))
+        self.register_variable(String("ys", getter=lambda: self.xs, **out))
+
+    def do_step(self, t, h):
+        return True
+'''
+
+RAMP = '''
+from pythonfmu import Fmi2Slave, Fmi2Causality, Fmi2Variability, Real
+
+class Ramp(Fmi2Slave):
+    """y = r + slope*t (Real only, for masters that record numbers only)."""
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.r, self.slope, self.t = 0.0, 0.0, 0.0
+        par = dict(causality=Fmi2Causality.parameter, variability=Fmi2Variability.tunable)
+        self.register_variable(Real("r", **par))
+        self.register_variable(Real("slope", **par))
+        self.register_variable(Real("y", causality=Fmi2Causality.output,
+                                    getter=lambda: self.r + self.slope * self.t))
+
+    def do_step(self, t, h):
+        self.t = t + h
+        return True
+'''
+
+COPY = '''
+from pythonfmu import Fmi2Slave, Fmi2Causality, Real
+
+class Copy(Fmi2Slave):
+    """y = x (Real only)."""
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.x = 0.0
+        self.register_variable(Real("x", causality=Fmi2Causality.input))
+        self.register_variable(Real("y", causality=Fmi2Causality.output, getter=lambda: self.x))
 
     def do_step(self, t, h):
         return True
@@ -101,7 +138,7 @@ def cosim(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
 @pytest.fixture(scope="session")
 def fmus(tmp_path_factory) -> Path:
     tmp = tmp_path_factory.mktemp("cli_fmus")
-    for name, source in (("Source", SOURCE), ("Echo", ECHO)):
+    for name, source in (("Source", SOURCE), ("Echo", ECHO), ("Ramp", RAMP), ("Copy", COPY)):
         script = tmp / f"{name}.py"
         script.write_text(source)
         proc = subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f", str(script),
@@ -250,6 +287,32 @@ def test_conversion_applies_in_jacobi_and_every_step(fmus, tmp_path):
         echo = [float(v) for v in res["echo.y"]]
         for k in range(lag, len(src)):
             assert abs(echo[k] - src[k - lag] * math.pi / 180) <= 1e-14, (algorithm, k)
+
+
+def test_fmpy_master_converts_like_cosim(fmus, tmp_path):
+    """scripts/fmpy_master.py applies the same conversions (deg -> rad on one connection, an
+    ssc:LinearTransformation on another): identical result files, both algorithms."""
+    params = inline('<ssv:Parameter name="r"><ssv:Real value="10"/></ssv:Parameter>'
+                    '<ssv:Parameter name="slope"><ssv:Real value="100"/></ssv:Parameter>')
+    text = ssd(component("src", fmus / "Ramp.fmu", connector("y", "output", unit="deg"), params)
+               + component("c1", fmus / "Copy.fmu", connector("x", "input", unit="rad"))
+               + component("c2", fmus / "Copy.fmu"),
+               conn("src", "y", "c1", "x")
+               + conn("src", "y", "c2", "x",
+                      child='<ssc:LinearTransformation factor="2" offset="-1"/>'))
+    system = write(tmp_path / "f", text)
+    for algorithm in ("gauss-seidel", "jacobi"):
+        ours = tmp_path / f"cosim-{algorithm}.csv"
+        run_ok(system, ours, "--algorithm", algorithm)
+        theirs = tmp_path / f"fmpy-{algorithm}.csv"
+        proc = subprocess.run([sys.executable, str(REPO / "scripts" / "fmpy_master.py"),
+                               str(system), "--output", str(theirs), "--algorithm", algorithm],
+                              capture_output=True, text=True, cwd=REPO,
+                              env={**os.environ, "PYTHONPATH": str(REPO / "scripts")})
+        assert proc.returncode == 0, proc.stderr
+        assert theirs.read_text() == ours.read_text(), algorithm
+    res = read(ours)
+    assert float(res["c1.y"][0]) == 10 * math.pi / 180 and float(res["c2.y"][0]) == 19.0
 
 
 def test_linear_transformation_and_suppressed_conversion(fmus, tmp_path):
