@@ -258,13 +258,13 @@ def main(argv=None) -> int:
     sw: dict[str, list] = {k: [] for k in ("master", "floor", "fmpy", "libcosim", "r_floor",
                                           "r_fmpy", "r_libcosim")}
     sweep_identical = []
-    n, k = args.sweep_runs, args.py_sweep_runs
-    print(f"sweep of {n} runs (fmpy and libcosim: {k} runs, scaled): {args.sweep_reps} "
+    n, few = args.sweep_runs, args.py_sweep_runs
+    print(f"sweep of {n} runs (fmpy and libcosim: {few} runs, scaled): {args.sweep_reps} "
           "repetitions", flush=True)
     for rep in range(args.sweep_reps):
         r = fsmc_bench("sweep", str(SYSTEM), "--runs", str(n), "--stop", str(args.stop))
-        f = fmpy_sweep(k, args.stop) * n / k
-        lc = libcosim_sweep(k, args.stop) * n / k
+        f = fmpy_sweep(few, args.stop) * n / few
+        lc = libcosim_sweep(few, args.stop) * n / few
         sweep_identical.append(r["identical"])
         sw["master"].append(r["master_s"])
         sw["floor"].append(r["floor_s"])
@@ -313,8 +313,8 @@ def main(argv=None) -> int:
     print(f"== sweep of {n} runs, one thread, {args.sweep_reps} repetitions")
     print(f"  master   {fmt(W['master'], 's')}  ({W['master']['median'] / n * 1e3:.3g} ms/run)")
     print(f"  floor    {fmt(W['floor'], 's')}")
-    print(f"  fmpy     {fmt(W['fmpy'], 's')}  (from {k} runs)")
-    print(f"  libcosim {fmt(W['libcosim'], 's')}  (from {k} runs)")
+    print(f"  fmpy     {fmt(W['fmpy'], 's')}  (from {few} runs)")
+    print(f"  libcosim {fmt(W['libcosim'], 's')}  (from {few} runs)")
     print(f"  per-run summaries master == floor bit for bit: {all(sweep_identical)}")
     print(f"    master / floor   {fmt(W['r_floor'], 'x')}   goal <= 1.2")
     print(f"    fmpy / master    {fmt(W['r_fmpy'], 'x')}   goal >= 30")
