@@ -37,7 +37,7 @@ const GROUPS: [(Causality, &str); 5] = [
 pub fn index_html(iface: &Interface) -> String {
     let m = &iface.meta;
     let d = &m.documentation;
-    let id = escape(m.model_identifier);
+    let id = escape(&m.model_identifier);
     let mut h = String::new();
     // `write!` into a String cannot fail; the results are ignored on purpose.
     let _ = write!(
@@ -45,7 +45,7 @@ pub fn index_html(iface: &Interface) -> String {
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n\
          <title>{id}: {desc}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n\
          <h1>{id}</h1>\n<p><em>{desc}</em></p>\n",
-        desc = escape(m.description)
+        desc = escape(&m.description)
     );
     let _ = write!(
         h,
@@ -53,10 +53,10 @@ pub fn index_html(iface: &Interface) -> String {
          <tr><th>Version</th><td>{}</td></tr>\n<tr><th>Author</th><td>{}</td></tr>\n\
          <tr><th>GUID</th><td><code>{}</code></td></tr>\n\
          <tr><th>Book section</th><td>{}</td></tr>\n</table>\n",
-        escape(m.version),
-        escape(m.author),
+        escape(&m.version),
+        escape(&m.author),
         escape(&crate::guid::guid(iface)),
-        escape(d.book_section),
+        escape(&d.book_section),
     );
     let _ = write!(h, "<h2>What the model does</h2>\n<div>{}</div>\n", d.summary);
     variables(&mut h, iface);
@@ -73,8 +73,8 @@ pub fn index_html(iface: &Interface) -> String {
          <tr><th>Communication step and coupling</th><td>{}</td></tr>\n\
          <tr><th>Integration method</th><td>{}</td></tr>\n\
          <tr><th>Default experiment</th><td>start {} s, stop {} s, step {} s{}</td></tr>\n</table>\n",
-        escape(d.coupling),
-        escape(d.integration),
+        escape(&d.coupling),
+        escape(&d.integration),
         format_real(e.start_time),
         format_real(e.stop_time),
         format_real(e.step_size),
@@ -82,15 +82,15 @@ pub fn index_html(iface: &Interface) -> String {
     );
     if !d.notes.is_empty() {
         h.push_str("<h2>Notes</h2>\n<ul>\n");
-        for n in d.notes {
+        for n in &d.notes {
             let _ = writeln!(h, "<li>{n}</li>");
         }
         h.push_str("</ul>\n");
     }
     if !m.resources.is_empty() {
         h.push_str("<h2>Resources</h2>\n<ul>\n");
-        for r in m.resources {
-            let _ = writeln!(h, "<li><code>resources/{}</code> ({} bytes)</li>", escape(r.name), r.contents.len());
+        for r in &m.resources {
+            let _ = writeln!(h, "<li><code>resources/{}</code> ({} bytes)</li>", escape(&r.name), r.contents.len());
         }
         h.push_str("</ul>\n");
     }

@@ -403,26 +403,26 @@ mod tests {
         d.boolean("b").parameter(true);
         d.string("s").parameter("é");
         let meta = ModelMeta {
-            model_identifier: "T",
-            description: "",
-            author: "",
-            version: "1",
+            model_identifier: "T".into(),
+            description: "".into(),
+            author: "".into(),
+            version: "1".into(),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 1.0,
                 step_size: 0.1,
                 tolerance: None,
             },
-            log_categories: &[],
+            log_categories: Vec::new(),
             documentation: Documentation {
-                book_section: "",
-                summary: "",
-                equations: &[],
-                coupling: "",
-                integration: "",
-                notes: &[],
+                book_section: "".into(),
+                summary: "".into(),
+                equations: Vec::new(),
+                coupling: "".into(),
+                integration: "".into(),
+                notes: Vec::new(),
             },
-            resources: &[],
+            resources: Vec::new(),
         };
         Interface::new(meta, d.into_variables())
     }

@@ -30,7 +30,7 @@ pub mod xml;
 
 pub use model::{
     Context, DefaultExperiment, Documentation, InterfaceSource, LogLevel, Model, ModelError,
-    ModelMeta, ModelResult, Resource,
+    ModelMeta, ModelResult, Resource, Text, log_categories, texts,
 };
 pub use store::Store;
 pub use variables::{

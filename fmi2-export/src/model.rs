@@ -2,6 +2,7 @@
 
 use crate::store::Store;
 use crate::variables::Declarer;
+use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 
 /// Errors a model reports; each becomes `fmi2Error` with the message logged.
@@ -85,51 +86,77 @@ pub struct DefaultExperiment {
     pub tolerance: Option<f64>,
 }
 
+/// A text of the model's facts: a literal for a model with a fixed interface
+/// (`"...".into()`, no allocation), an owned `String` for one whose interface is built at run
+/// time (e.g. from a `.fis` file), so that nothing has to be leaked to get a `'static` text.
+pub type Text = Cow<'static, str>;
+
+/// Literal texts as a list of [`Text`]s (one small allocation for the list, none per text).
+pub fn texts(items: &[&'static str]) -> Vec<Text> {
+    items.iter().map(|&t| Cow::Borrowed(t)).collect()
+}
+
+/// Literal `(name, description)` log categories as owned pairs of [`Text`]s.
+pub fn log_categories(items: &[(&'static str, &'static str)]) -> Vec<(Text, Text)> {
+    items.iter().map(|&(n, d)| (Cow::Borrowed(n), Cow::Borrowed(d))).collect()
+}
+
 /// Facts for `documentation/index.html`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Documentation {
     /// Book section, e.g. `"9.1 (Liu, Advanced Sliding Mode Control, Ch. 9)"`.
-    pub book_section: &'static str,
+    pub book_section: Text,
     /// What the model does, in one or more paragraphs (HTML allowed).
-    pub summary: &'static str,
+    pub summary: Text,
     /// The equations, one per entry (plain text, rendered in `<pre>`).
-    pub equations: &'static [&'static str],
+    pub equations: Vec<Text>,
     /// Recommended communication step and coupling (e.g. "1 ms, Gauss-Seidel, plant first").
-    pub coupling: &'static str,
+    pub coupling: Text,
     /// How the model integrates over a step (method, substeps, tolerance parameter).
-    pub integration: &'static str,
+    pub integration: Text,
     /// Further notes: deviations from the book text, conventions, wiring (HTML allowed).
-    pub notes: &'static [&'static str],
+    pub notes: Vec<Text>,
 }
 
 /// A file shipped in the FMU's `resources/` folder.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Resource {
     /// File name inside `resources/`.
-    pub name: &'static str,
+    pub name: Text,
     /// Contents.
-    pub contents: &'static [u8],
+    pub contents: Cow<'static, [u8]>,
+}
+
+impl Resource {
+    /// A resource whose name and contents are literals (usable in a `const`).
+    pub const fn fixed(name: &'static str, contents: &'static [u8]) -> Resource {
+        Resource { name: Cow::Borrowed(name), contents: Cow::Borrowed(contents) }
+    }
 }
 
 /// Fixed facts about a model, besides its variables.
+///
+/// Every text is a [`Text`]: models with a fixed interface write literals (`"...".into()`,
+/// [`texts`], [`log_categories`], [`Resource::fixed`]); a model whose interface is read at
+/// run time ([`Model::interface_from`]) owns its texts, which are freed with the instance.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelMeta {
     /// `modelIdentifier` and `modelName`: also the name of the `.so` and the `.fmu`.
-    pub model_identifier: &'static str,
+    pub model_identifier: Text,
     /// One-line description for the XML.
-    pub description: &'static str,
+    pub description: Text,
     /// Author / organisation for the XML.
-    pub author: &'static str,
+    pub author: Text,
     /// Version of the model (the XML `version` attribute).
-    pub version: &'static str,
+    pub version: Text,
     /// The book's run.
     pub default_experiment: DefaultExperiment,
     /// Log categories of the model, besides the layer's own: (name, description).
-    pub log_categories: &'static [(&'static str, &'static str)],
+    pub log_categories: Vec<(Text, Text)>,
     /// Documentation.
     pub documentation: Documentation,
     /// Files for `resources/`.
-    pub resources: &'static [Resource],
+    pub resources: Vec<Resource>,
 }
 
 /// Where a model whose interface depends on its resources finds them (see

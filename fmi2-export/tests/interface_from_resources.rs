@@ -6,7 +6,7 @@ use fmi2_export::instance::{FmuType, Instance, InstantiateArgs, LogSink, Status}
 use fmi2_export::interface::Interface;
 use fmi2_export::{
     Causality, Context, Declarer, DefaultExperiment, Documentation, InterfaceSource, Model,
-    ModelError, ModelMeta, ModelResult, Real, Store,
+    ModelError, ModelMeta, ModelResult, Real, Store, Text,
 };
 use std::sync::{Arc, Mutex};
 
@@ -24,28 +24,28 @@ struct SumVars {
     y: Real,
 }
 
-fn meta(description: &'static str) -> ModelMeta {
+fn meta(description: impl Into<Text>) -> ModelMeta {
     ModelMeta {
-        model_identifier: "Sum",
-        description,
-        author: "test",
-        version: "1",
+        model_identifier: "Sum".into(),
+        description: description.into(),
+        author: "test".into(),
+        version: "1".into(),
         default_experiment: DefaultExperiment {
             start_time: 0.0,
             stop_time: 1.0,
             step_size: 0.1,
             tolerance: None,
         },
-        log_categories: &[],
+        log_categories: Vec::new(),
         documentation: Documentation {
-            book_section: "none",
-            summary: "sum",
-            equations: &[],
-            coupling: "any",
-            integration: "none",
-            notes: &[],
+            book_section: "none".into(),
+            summary: "sum".into(),
+            equations: Vec::new(),
+            coupling: "any".into(),
+            integration: "none".into(),
+            notes: Vec::new(),
         },
-        resources: &[],
+        resources: Vec::new(),
     }
 }
 

@@ -73,17 +73,17 @@ fn every_change_gives_a_new_guid() {
         ("depends_on", with_vars(|v| v[4].depends_on.clear())),
         ("order", with_vars(|v| v.swap(0, 1))),
         ("removed", with_vars(|v| { v.pop(); })),
-        ("identifier", with_meta(|m| m.model_identifier = "Demo2")),
-        ("meta description", with_meta(|m| m.description = "other")),
-        ("author", with_meta(|m| m.author = "other")),
-        ("version", with_meta(|m| m.version = "0.1.1")),
+        ("identifier", with_meta(|m| m.model_identifier = "Demo2".into())),
+        ("meta description", with_meta(|m| m.description = "other".into())),
+        ("author", with_meta(|m| m.author = "other".into())),
+        ("version", with_meta(|m| m.version = "0.1.1".into())),
         ("stop time", with_meta(|m| m.default_experiment.stop_time = 20.0)),
         ("step", with_meta(|m| m.default_experiment.step_size = 0.002)),
         ("tolerance", with_meta(|m| m.default_experiment.tolerance = None)),
-        ("log categories", with_meta(|m| m.log_categories = &[])),
-        ("summary", with_meta(|m| m.documentation.summary = "other")),
+        ("log categories", with_meta(|m| m.log_categories = Vec::new())),
+        ("summary", with_meta(|m| m.documentation.summary = "other".into())),
         ("resources", with_meta(|m| {
-            m.resources = &[fmi2_export::Resource { name: "rules.fis", contents: b"changed" }]
+            m.resources = vec![fmi2_export::Resource::fixed("rules.fis", b"changed")]
         })),
     ];
     let mut seen = HashSet::new();

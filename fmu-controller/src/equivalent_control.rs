@@ -21,7 +21,7 @@ pub const FSMC_FIS: &str = include_str!("../resources/fsmc.fis");
 /// File name of the bundled rule base in the FMU's `resources/`.
 pub const FSMC_FIS_NAME: &str = "fsmc.fis";
 /// The files of the FMU's `resources/` folder.
-const RESOURCES: &[Resource] = &[Resource { name: FSMC_FIS_NAME, contents: FSMC_FIS.as_bytes() }];
+const RESOURCES: &[Resource] = &[Resource::fixed(FSMC_FIS_NAME, FSMC_FIS.as_bytes())];
 
 /// Handles to the controller's variables.
 #[derive(Copy, Clone, Debug)]
@@ -109,22 +109,22 @@ impl Model for FuzzyEquivalentSMC {
 
     fn meta() -> ModelMeta {
         ModelMeta {
-            model_identifier: "FuzzyEquivalentSMC",
-            description: "Fuzzy sliding-mode control based on equivalent control (Liu Ch. 9, section 9.1)",
-            author: "fsmc-fmu project",
-            version: "1.0.0",
+            model_identifier: "FuzzyEquivalentSMC".into(),
+            description: "Fuzzy sliding-mode control based on equivalent control (Liu Ch. 9, section 9.1)".into(),
+            author: "fsmc-fmu project".into(),
+            version: "1.0.0".into(),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 10.0,
                 step_size: 1e-3,
                 tolerance: None,
             },
-            log_categories: &[(crate::LOG_RULE_BASE, "Loading and evaluating the fuzzy rule base")],
+            log_categories: fmi2_export::log_categories(&[(crate::LOG_RULE_BASE, "Loading and evaluating the fuzzy rule base")]),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
-                               section 9.1 (SPEC 1)",
-                summary: SUMMARY,
-                equations: &[
+                               section 9.1 (SPEC 1)".into(),
+                summary: SUMMARY.into(),
+                equations: fmi2_export::texts(&[
                     "x_d = ref_amp sin(ref_omega t), dx_d and ddx_d analytically",
                     "e = x_d - theta,  de = dx_d - dtheta,  s = c e + de",
                     "u_eq = (c de + ddx_d - f(x)) / g(x)     (f, g of the pendulum, SPEC A.1, at the measured x)",
@@ -134,13 +134,13 @@ impl Model for FuzzyEquivalentSMC {
                     "fsmc: s in [-1, 1]: N = trapmf[-1 -1 -0.12 0], Z = trimf[-0.12 0 0.12], P = trapmf[0 0.12 1 1]",
                     "      Mu in [-1, 1]: N = trapmf[-1 -1 -0.5 0], Z = trapmf[0 0.1 0.2 0.3], P = trapmf[0 0.5 1 1]",
                     "      rules: N -> P, Z -> Z, P -> P; min/min/max, lom defuzzification, 101 points",
-                ],
+                ]),
                 coupling: "Direct feedthrough: u and Mu depend on theta and dtheta at the same \
                            communication point. Reproduces the book with a 1 ms step and \
                            Gauss-Seidel coupling, plant outputs first (SPEC 6). Under Jacobi \
-                           coupling (libcosim) the one-step delay is tolerated at 1 ms.",
-                integration: "No continuous state: the outputs are algebraic in the inputs and t.",
-                notes: &[
+                           coupling (libcosim) the one-step delay is tolerated at 1 ms.".into(),
+                integration: "No continuous state: the outputs are algebraic in the inputs and t.".into(),
+                notes: fmi2_export::texts(&[
                     "The rule base is read at initialization from resources/fsmc.fis, as the \
                      book's readfis does; the String parameter fis_file names another .fis \
                      file (absolute, or relative to resources/). A file that does not parse \
@@ -151,9 +151,9 @@ impl Model for FuzzyEquivalentSMC {
                     "The book's script first sets centroid and then lom defuzzification; the \
                      saved system uses lom (SPEC 1.4).",
                     "xite = D + eta: the book's code writes D = 5, xite = D + 0.15.",
-                ],
+                ]),
             },
-            resources: RESOURCES,
+            resources: RESOURCES.to_vec(),
         }
     }
 

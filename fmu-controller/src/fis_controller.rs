@@ -38,14 +38,14 @@
 
 use fmi2_export::{
     Boolean, Context, Declarer, DefaultExperiment, Documentation, Integer, InterfaceSource,
-    LogLevel, Model, ModelError, ModelMeta, ModelResult, Real, Store, VarRef,
+    LogLevel, Model, ModelError, ModelMeta, ModelResult, Real, Store, Text, VarRef,
 };
 use fuzzy_logic::{EvalOptions, Evaluator, Fis, FisKind};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::collections::{BTreeMap, HashSet};
 use std::path::Path;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 /// File name of the rule base in `resources/`.
 pub const FIS_FILE: &str = "controller.fis";
@@ -193,34 +193,6 @@ pub struct Layout {
 /// interface, which has no variables).
 #[derive(Clone, Debug, Default)]
 pub struct FisVars(Option<Arc<Layout>>);
-
-/// One `&'static str` per distinct text: [`ModelMeta`] holds static strings, and an FMU is
-/// instantiated with the same few texts again and again, so each is leaked once.
-fn intern(text: String) -> &'static str {
-    static TEXTS: Mutex<Option<HashSet<&'static str>>> = Mutex::new(None);
-    let mut guard = TEXTS.lock().unwrap_or_else(|p| p.into_inner());
-    let set = guard.get_or_insert_with(HashSet::new);
-    if let Some(s) = set.get(text.as_str()) {
-        return s;
-    }
-    let s: &'static str = Box::leak(text.into_boxed_str());
-    set.insert(s);
-    s
-}
-
-/// As [`intern`], for a list of texts.
-fn intern_list(texts: Vec<String>) -> &'static [&'static str] {
-    static LISTS: Mutex<Option<HashSet<&'static [&'static str]>>> = Mutex::new(None);
-    let items: Vec<&'static str> = texts.into_iter().map(intern).collect();
-    let mut guard = LISTS.lock().unwrap_or_else(|p| p.into_inner());
-    let set = guard.get_or_insert_with(HashSet::new);
-    if let Some(s) = set.get(items.as_slice()) {
-        return s;
-    }
-    let s: &'static [&'static str] = Box::leak(items.into_boxed_slice());
-    set.insert(s);
-    s
-}
 
 fn resource_error(path: &Path, reason: impl Into<String>) -> ModelError {
     ModelError::Resource { path: path.display().to_string(), reason: reason.into() }
@@ -455,16 +427,17 @@ of MATLAB's <code>evalfis</code> (fuzzy-logic crate).";
 
 fn meta_of(options: &FisOptions, fis_name: &str, kind: FisKind) -> ModelMeta {
     let o = options;
-    let mut equations = vec!["x_i = gain_i * u_i        (gain 1 where no gain parameter is declared)".to_string()];
+    let mut equations: Vec<Text> =
+        vec!["x_i = gain_i * u_i        (gain 1 where no gain parameter is declared)".into()];
     if let Some(e) = &o.pd {
-        equations.push(format!(
+        equations.push(Text::Owned(format!(
             "x_2 = gain_2 * (u_{e}(t_k) - u_{e}(t_j)) / (t_k - t_j)   t_j the previous sample instant; 0 at the first"
-        ));
+        )));
     }
-    equations.push(format!(
+    equations.push(Text::Owned(format!(
         "y = evalfis(x, controller.fis){}",
         if o.clip { "   with x clipped to the input ranges (--clip)" } else { "   no clipping (MATLAB)" }
-    ));
+    )));
     if o.pi {
         equations.push("output = gain_out * I,  I(t + h) = I(t) + h * y_held,  I(t0) = 0   (--pi)".into());
     } else {
@@ -480,8 +453,8 @@ fn meta_of(options: &FisOptions, fis_name: &str, kind: FisKind) -> ModelMeta {
     } else {
         "No sample period: the outputs are recomputed from the inputs at every communication point.".into()
     };
-    let notes = vec![
-        format!(
+    let notes: Vec<Text> = vec![
+        Text::Owned(format!(
             "Packaged rule base: <code>resources/controller.fis</code>, system '{}' ({}), SHA-256 \
              <code>{}</code>. It can be replaced in place by a file with the same inputs and \
              outputs (names, order, ranges): the GUID does not change and the FMU logs that it \
@@ -490,32 +463,38 @@ fn meta_of(options: &FisOptions, fis_name: &str, kind: FisKind) -> ModelMeta {
             crate::fis_controller::escape_html(fis_name),
             kind.matlab_name(),
             o.fis_sha256
-        ),
+        )),
         "Input ranges are not declared as min/max (fmi2SetReal would reject values outside \
          them, while MATLAB evaluates any value); each input's description gives its range, and \
          a fuzzy input outside it logs one warning per excursion. Mamdani outputs without a gain \
          or integration declare their range as min/max, which defuzzification guarantees."
             .into(),
-        sampling.clone(),
-        format!("Options recorded in <code>resources/fis2fmu.toml</code>: <pre>{}</pre>", escape_html(&o.to_toml())),
+        Text::Owned(sampling.clone()),
+        Text::Owned(format!(
+            "Options recorded in <code>resources/fis2fmu.toml</code>: <pre>{}</pre>",
+            escape_html(&o.to_toml())
+        )),
     ];
     ModelMeta {
-        model_identifier: intern(o.model_identifier.clone()),
-        description: intern(format!("Fuzzy controller '{fis_name}' from a MATLAB .fis rule base (fis2fmu)")),
-        author: "fis2fmu (fsmc-fmu project)",
-        version: "1.0.0",
+        model_identifier: o.model_identifier.clone().into(),
+        description: format!("Fuzzy controller '{fis_name}' from a MATLAB .fis rule base (fis2fmu)").into(),
+        author: "fis2fmu (fsmc-fmu project)".into(),
+        version: "1.0.0".into(),
         default_experiment: DefaultExperiment {
             start_time: 0.0,
             stop_time: 10.0,
             step_size: if o.sample_period > 0.0 { o.sample_period } else { 1e-3 },
             tolerance: None,
         },
-        log_categories: &[(crate::LOG_RULE_BASE, "Loading and evaluating the fuzzy rule base")],
+        log_categories: fmi2_export::log_categories(&[(
+            crate::LOG_RULE_BASE,
+            "Loading and evaluating the fuzzy rule base",
+        )]),
         documentation: Documentation {
-            book_section: "none: a user's MATLAB .fis rule base, packaged by fis2fmu",
-            summary: SUMMARY_HEAD,
-            equations: intern_list(equations),
-            coupling: intern(format!(
+            book_section: "none: a user's MATLAB .fis rule base, packaged by fis2fmu".into(),
+            summary: SUMMARY_HEAD.into(),
+            equations,
+            coupling: Text::Owned(format!(
                 "Any communication step. {sampling} Outputs depend directly on the inputs{} \
                  (ModelStructure).",
                 if o.pi { " only through the integral, so not directly" } else { "" }
@@ -524,10 +503,11 @@ fn meta_of(options: &FisOptions, fis_name: &str, kind: FisKind) -> ModelMeta {
                 "--pi: the integral advances by h times the fuzzy output held over the step (exact for the held value)"
             } else {
                 "None: a static map of the sampled inputs"
-            },
-            notes: intern_list(notes),
+            }
+            .into(),
+            notes,
         },
-        resources: &[],
+        resources: Vec::new(),
     }
 }
 
@@ -637,7 +617,7 @@ impl Model for FisController {
     /// The static facts, used only when the resources cannot be read.
     fn meta() -> ModelMeta {
         let mut m = meta_of(&FisOptions { model_identifier: "FisController".into(), ..Default::default() }, "none", FisKind::Mamdani);
-        m.description = "Fuzzy controller from a MATLAB .fis rule base (fis2fmu): resources missing";
+        m.description = "Fuzzy controller from a MATLAB .fis rule base (fis2fmu): resources missing".into();
         m
     }
 

@@ -245,22 +245,22 @@ impl Model for FuzzyFrictionCompensation {
 
     fn meta() -> ModelMeta {
         ModelMeta {
-            model_identifier: "FuzzyFrictionCompensation",
-            description: "Adaptive fuzzy friction compensation of a two-link manipulator (Liu Ch. 9, section 9.4, SPEC 4.3)",
-            author: "fsmc-fmu project",
-            version: "1.0.0",
+            model_identifier: "FuzzyFrictionCompensation".into(),
+            description: "Adaptive fuzzy friction compensation of a two-link manipulator (Liu Ch. 9, section 9.4, SPEC 4.3)".into(),
+            author: "fsmc-fmu project".into(),
+            version: "1.0.0".into(),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 10.0,
                 step_size: 2.5e-4,
                 tolerance: None,
             },
-            log_categories: &[],
+            log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
-                               section 9.4 (SPEC 4.2, 4.3, 6)",
-                summary: SUMMARY,
-                equations: &[
+                               section 9.4 (SPEC 4.2, 4.3, 6)".into(),
+                summary: SUMMARY.into(),
+                equations: fmi2_export::texts(&[
                     "q_d = amplitude sin(omega t),  q_d' = amplitude omega cos(omega t),  q_d'' = -amplitude omega² sin(omega t)",
                     "e = q - q_d,  e' = q' - q_d',  s = e' + Lambda e,  Lambda = diag(lambda1, lambda2)",
                     "q_r' = q_d' - Lambda e,  q_r'' = q_d'' - Lambda e'",
@@ -271,7 +271,7 @@ impl Model for FuzzyFrictionCompensation {
                     "F_hat_i = theta_i^T xi(q_i')   (mode 1: F_hat_i = 0)",
                     "theta_i' = -(1/gamma_i) s_i xi(q_i'),  theta_i(0) = theta0 [1 1 1 1 1]   (mode 1: frozen)",
                     "H, C, G: those of TwoLinkManipulator with the same r1, r2, m1, m2, g, physical",
-                ],
+                ]),
                 coupling: "Communication step 0.25 ms (the DefaultExperiment and the 9.4 \
                            systems). The adaptive loop is stiff (1/Gamma = 1e4) and the \
                            outputs are direct feedthrough of q1, dq1, q2, dq2 at the same \
@@ -283,13 +283,13 @@ impl Model for FuzzyFrictionCompensation {
                            stable only up to 0.42 ms and unstable from 0.45 ms, so the 0.5 ms \
                            that SPEC 6 names reproduces the book under Gauss-Seidel only. At \
                            0.25 ms both couplings reproduce it. To run at 1 ms, put controller \
-                           and plant in one FMU.",
+                           and plant in one FMU.".into(),
                 integration: "The 10 adaptive parameters theta1[1..5], theta2[1..5] are \
                               integrated inside do_step over [t, t+h] by one classical RK4 step \
                               with the inputs (q, q') held and the reference evaluated at the \
                               stage times. With the inputs held the right-hand side does not \
-                              depend on theta, so RK4 is Simpson's rule on s(t) xi.",
-                notes: &[
+                              depend on theta, so RK4 is Simpson's rule on s(t) xi.".into(),
+                notes: fmi2_export::texts(&[
                     "Text/code disagreement (SPEC 4.3): the text gives W = diag(2, 2); the \
                      book's code, followed here, uses 1.5. The comment %(4.134) in the code is \
                      a leftover.",
@@ -307,9 +307,9 @@ impl Model for FuzzyFrictionCompensation {
                      0.39 N.m.",
                     "Outputs e1, e2 are q - q_d (the book's sign), s1, s2 the sliding \
                      variables, q_ref the common reference q_d.",
-                ],
+                ]),
             },
-            resources: &[],
+            resources: Vec::new(),
         }
     }
 

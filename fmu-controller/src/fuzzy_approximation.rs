@@ -262,22 +262,22 @@ impl Model for FuzzyApproxSMC {
 
     fn meta() -> ModelMeta {
         ModelMeta {
-            model_identifier: "FuzzyApproxSMC",
-            description: "Sliding-mode control with adaptive fuzzy approximation of f(x) for the inverted pendulum (Liu Ch. 9, section 9.3)",
-            author: "fsmc-fmu project",
-            version: "1.0.0",
+            model_identifier: "FuzzyApproxSMC".into(),
+            description: "Sliding-mode control with adaptive fuzzy approximation of f(x) for the inverted pendulum (Liu Ch. 9, section 9.3)".into(),
+            author: "fsmc-fmu project".into(),
+            version: "1.0.0".into(),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 10.0,
                 step_size: 1e-3,
                 tolerance: None,
             },
-            log_categories: &[],
+            log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
-                               section 9.3 (SPEC 3)",
-                summary: SUMMARY,
-                equations: &[
+                               section 9.3 (SPEC 3)".into(),
+                summary: SUMMARY.into(),
+                equations: fmi2_export::texts(&[
                     "r = ref_amp sin(ref_omega t), dr and ddr analytically   (book: 0.1 sin t)",
                     "e = r - theta,  de = dr - dtheta,  s = n e + de         (book code: n = 25)",
                     "mu_l(x) = exp(-((x + pi/6 - (l-1) pi/12) / (pi/24))²), l = 1..5   (not gaussmf: no 1/2)",
@@ -289,16 +289,16 @@ impl Model for FuzzyApproxSMC {
                     "ghat_mode = 1: g_hat = g(x1 = e) (book code);  ghat_mode = 2: g_hat = g(theta)",
                     "g(x) = (cos x1 / (mc + m)) / (l (4/3 - m cos² x1 / (mc + m)))   (SPEC A.1)",
                     "mode = 2 (extra baseline, not in the book): f_hat = f(theta, dtheta), g_hat = g(theta)",
-                ],
+                ]),
                 coupling: "Direct feedthrough: u, f_hat, s and e depend on theta and dtheta at \
                            the same communication point. Reproduces the book with a 1 ms step and \
                            Gauss-Seidel coupling, plant outputs first (SPEC 6), the pendulum \
-                           plant with disturbance = 0.",
+                           plant with disturbance = 0.".into(),
                 integration: "The 25 adaptive parameters theta_f are integrated over each \
                               communication step [t, t + h] by one classical RK4 step with the \
                               measured theta, dtheta held and the reference evaluated at the \
-                              stage times (SPEC 6). In mode 2 theta_f is not adapted.",
-                notes: &[
+                              stage times (SPEC 6). In mode 2 theta_f is not adapted.".into(),
+                notes: fmi2_export::texts(&[
                     "Text/code disagreements (SPEC 3.5), the code is followed: eta is 1.0 for \
                      t <= 1 s and 0.1 after (text: 0.1); gamma = 0.005 (text: 0.05); \
                      s = 25 e + de (the text's k1 = 20, k2 = 10 are not used); \
@@ -310,9 +310,9 @@ impl Model for FuzzyApproxSMC {
                      f(theta, dtheta) in mode 2.",
                     "Simulink's du/dt block for de is replaced by the measured rate dtheta \
                      (SPEC conventions).",
-                ],
+                ]),
             },
-            resources: &[],
+            resources: Vec::new(),
         }
     }
 

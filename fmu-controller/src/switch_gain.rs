@@ -21,10 +21,7 @@ pub const SMC_FUZZ_FIS: &str = include_str!("../resources/smc_fuzz.fis");
 /// File name of the bundled rule base in the FMU's `resources/`.
 pub const SMC_FUZZ_FIS_NAME: &str = "smc_fuzz.fis";
 /// The files shipped in the FMU's `resources/`.
-const RESOURCES: &[Resource] = &[Resource {
-    name: SMC_FUZZ_FIS_NAME,
-    contents: SMC_FUZZ_FIS.as_bytes(),
-}];
+const RESOURCES: &[Resource] = &[Resource::fixed(SMC_FUZZ_FIS_NAME, SMC_FUZZ_FIS.as_bytes())];
 
 /// `mode`: the conventional law, K = D + eta.
 pub const MODE_CONVENTIONAL: i32 = 1;
@@ -241,25 +238,25 @@ impl Model for FuzzySwitchGainSMC {
 
     fn meta() -> ModelMeta {
         ModelMeta {
-            model_identifier: "FuzzySwitchGainSMC",
-            description: "Sliding-mode control with fuzzy switching-gain regulation for a servo (Liu Ch. 9, section 9.2)",
-            author: "fsmc-fmu project",
-            version: "1.0.0",
+            model_identifier: "FuzzySwitchGainSMC".into(),
+            description: "Sliding-mode control with fuzzy switching-gain regulation for a servo (Liu Ch. 9, section 9.2)".into(),
+            author: "fsmc-fmu project".into(),
+            version: "1.0.0".into(),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 10.0,
                 step_size: 1e-3,
                 tolerance: None,
             },
-            log_categories: &[(
+            log_categories: fmi2_export::log_categories(&[(
                 crate::LOG_RULE_BASE,
                 "Loading and evaluating the fuzzy rule base",
-            )],
+            )]),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
-                               section 9.2 (SPEC 2)",
-                summary: SUMMARY,
-                equations: &[
+                               section 9.2 (SPEC 2)".into(),
+                summary: SUMMARY.into(),
+                equations: fmi2_export::texts(&[
                     "theta_d = ref_amp sin(ref_omega t)   (book: sin(2 pi t)); its derivatives analytically",
                     "e = theta_d - theta,  de = dtheta_d - dtheta,  s = c e + de      (book: c = 150)",
                     "u = (-f + ddtheta_d + c de + K sgn(s)) / b,  f = -a dtheta       (book: a = 25, b = 133)",
@@ -272,7 +269,7 @@ impl Model for FuzzySwitchGainSMC {
                     "          dk in [-1.5, 1.5]: NB = zmf[-1.5 -0.5], NM = trimf[-1 -0.5 0], Z = trimf[-0.5 0 0.5],",
                     "          PM = trimf[0 0.5 1], PB = smf[0.5 1.5]",
                     "          rules NB->NB, NM->NM, Z->Z, PM->PM, PB->PB; min/min/max, centroid, 101 points",
-                ],
+                ]),
                 coupling: "Communication step 1 ms, Gauss-Seidel, plant outputs first (SPEC 6): \
                            u, s, sdot and dK depend directly on theta and dtheta at the same \
                            point; K depends on no input (it is a state). <b>The fuzzy result \
@@ -284,13 +281,13 @@ impl Model for FuzzySwitchGainSMC {
                            step of delay on every connection) changes the fuzzy result \
                            qualitatively; measured with cosim at 1 ms: K(5 s) = 135 instead of \
                            200, tracking RMS 0.19 rad instead of 0.012 (the conventional law: \
-                           RMS 4.7e-3 instead of 5.5e-4 rad). Use Gauss-Seidel for 9.2.",
+                           RMS 4.7e-3 instead of 5.5e-4 rad). Use Gauss-Seidel for 9.2.".into(),
                 integration: "Kint is advanced over each communication step [t, t + h] with dK \
                               held at its value at t (Kint += h dK, which is also what RK4 gives \
                               for a held rate), matching the Integrator block fed by a signal \
                               that changes only at the major steps. In mode 1 Kint is not \
-                              advanced.",
-                notes: &[
+                              advanced.".into(),
+                notes: fmi2_export::texts(&[
                     "s-dot semantics (SPEC 2.7): the book's Simulink model forms s-dot with a \
                      du/dt block, i.e. a backward difference across the solver's major steps, \
                      0 at t = 0. Here it is the backward difference over the communication \
@@ -312,9 +309,9 @@ impl Model for FuzzySwitchGainSMC {
                      outer sets saturate).",
                     "Simulink's du/dt block for de is replaced by the measured rate dtheta \
                      (SPEC conventions).",
-                ],
+                ]),
             },
-            resources: RESOURCES,
+            resources: RESOURCES.to_vec(),
         }
     }
 

@@ -195,22 +195,22 @@ impl Model for SwitchingFuzzySMC {
 
     fn meta() -> ModelMeta {
         ModelMeta {
-            model_identifier: "SwitchingFuzzySMC",
-            description: "Adaptive SMC with a fuzzy switching term for the inverted pendulum (Liu Ch. 9, section 9.5, SPEC 5)",
-            author: "fsmc-fmu project",
-            version: "1.0.0",
+            model_identifier: "SwitchingFuzzySMC".into(),
+            description: "Adaptive SMC with a fuzzy switching term for the inverted pendulum (Liu Ch. 9, section 9.5, SPEC 5)".into(),
+            author: "fsmc-fmu project".into(),
+            version: "1.0.0".into(),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 50.0,
                 step_size: 1e-3,
                 tolerance: None,
             },
-            log_categories: &[],
+            log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
-                               section 9.5 (SPEC 5, 6)",
-                summary: SUMMARY,
-                equations: &[
+                               section 9.5 (SPEC 5, 6)".into(),
+                summary: SUMMARY.into(),
+                equations: fmi2_export::texts(&[
                     "x_d = amplitude sin(omega t)   (book: 0.1 sin t)",
                     "e = x_d - x1,  e' = x_d' - x2,  s = -(k1 e + e')",
                     "mu_N(s) = 1/(1+exp(5(s+3))),  mu_Z(s) = exp(-s²)",
@@ -221,18 +221,18 @@ impl Model for SwitchingFuzzySMC {
                     "u = (1/g(x)) (-f(x) + x_d'' + k1 e' - h)   (eq. 9.42)",
                     "f, g: the InvertedPendulum's (SPEC A.1) at x1 = theta, x2 = dtheta",
                     "xite_sgn_s = xite sgn(s)   (logged by the book for comparison with h)",
-                ],
+                ]),
                 coupling: "Communication step 1 ms, Gauss-Seidel with the plant first (SPEC 6). \
                            The outputs are direct feedthrough of theta and dtheta at the same \
                            communication point (theta_ref depends on no input). The closed \
                            loop is only marginally stable (see the notes), so coupling delays \
                            change the amplitude of the residual oscillation: SPEC 6 measured RMS \
-                           e = 0.046 rad in co-simulation against 0.032 rad monolithic.",
+                           e = 0.046 rad in co-simulation against 0.032 rad monolithic.".into(),
                 integration: "The 3 adaptive parameters theta_h[1..3] are integrated inside \
                               do_step over [t, t+h] by one classical RK4 step with theta, dtheta \
                               held and the reference evaluated at the stage times (with the \
-                              inputs held the right-hand side does not depend on theta_h).",
-                notes: &[
+                              inputs held the right-hand side does not depend on theta_h).".into(),
+                notes: fmi2_export::texts(&[
                     "Text/code disagreements (SPEC 5.1): the text writes x2' = f + g u + d \
                      with x(0) = [-pi/60, 0]; the book's code subtracts d = 10 sin t and starts \
                      at [pi/60, 0]; use the InvertedPendulum with disturbance = 2 and \
@@ -269,9 +269,9 @@ impl Model for SwitchingFuzzySMC {
                      step.",
                     "Outputs: e = x_d - theta (the book's sign), s, h (the switching term used \
                      in u), xite_sgn_s, theta_ref = x_d.",
-                ],
+                ]),
             },
-            resources: &[],
+            resources: Vec::new(),
         }
     }
 

@@ -147,7 +147,7 @@ pub fn members(
     })?;
     let xml = fmi2_export::xml::try_model_description(&iface).map_err(crate::PackagerError::from)?;
     let html = fis_doc::index_html(&iface, &fis, &options);
-    let id = iface.meta.model_identifier;
+    let id = &iface.meta.model_identifier;
     let m = vec![
         Member::new("modelDescription.xml", xml),
         Member::new(format!("binaries/{}/{id}.so", crate::fmu::PLATFORM), so),

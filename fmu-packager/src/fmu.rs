@@ -15,7 +15,7 @@ pub const PLATFORM: &str = "linux64";
 /// `lib_dir` is cargo's output folder (e.g. `target/release`) holding `lib<lib name>.so`.
 pub fn members(entry: &Entry, lib_dir: &Path) -> Result<Vec<Member>, PackagerError> {
     let iface = entry.interface();
-    let id = iface.meta.model_identifier;
+    let id = &iface.meta.model_identifier;
     let xml = fmi2_export::xml::try_model_description(&iface)?;
     let so_path = lib_dir.join(entry.so_file_name());
     let so = match std::fs::read(&so_path) {
@@ -33,9 +33,9 @@ pub fn members(entry: &Entry, lib_dir: &Path) -> Result<Vec<Member>, PackagerErr
         Member::new(format!("binaries/{PLATFORM}/{id}.so"), so),
         Member::new("documentation/index.html", fmi2_export::docs::index_html(&iface)),
     ];
-    let mut resources: Vec<_> = iface.meta.resources.to_vec();
-    resources.sort_by_key(|r| r.name);
-    m.extend(resources.iter().map(|r| Member::new(format!("resources/{}", r.name), r.contents)));
+    let mut resources: Vec<_> = iface.meta.resources.iter().collect();
+    resources.sort_by_key(|r| &r.name);
+    m.extend(resources.iter().map(|r| Member::new(format!("resources/{}", r.name), r.contents.to_vec())));
     Ok(m)
 }
 

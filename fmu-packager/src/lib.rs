@@ -54,8 +54,8 @@ impl Entry {
         (self.interface)()
     }
     /// The model's `modelIdentifier`.
-    pub fn model_identifier(&self) -> &'static str {
-        self.interface().meta.model_identifier
+    pub fn model_identifier(&self) -> String {
+        self.interface().meta.model_identifier.into_owned()
     }
     /// File name of the compiled binary in cargo's target folder: `lib<lib_name>.so`.
     pub fn so_file_name(&self) -> String {
@@ -69,7 +69,7 @@ pub fn check_registry(models: &[Entry]) -> Result<(), PackagerError> {
     let mut libs = HashSet::new();
     for e in models {
         let id = e.model_identifier();
-        if !ids.insert(id) {
+        if !ids.insert(id.clone()) {
             return Err(PackagerError::Registry(format!("model identifier {id} listed twice")));
         }
         if !libs.insert(e.lib_name) {

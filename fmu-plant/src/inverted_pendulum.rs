@@ -202,22 +202,22 @@ impl Model for InvertedPendulum {
 
     fn meta() -> ModelMeta {
         ModelMeta {
-            model_identifier: "InvertedPendulum",
-            description: "Single inverted pendulum on a cart (Liu Ch. 9, SPEC A.1): plant of 9.1, 9.3, 9.5",
-            author: "fsmc-fmu project",
-            version: "1.0.0",
+            model_identifier: "InvertedPendulum".into(),
+            description: "Single inverted pendulum on a cart (Liu Ch. 9, SPEC A.1): plant of 9.1, 9.3, 9.5".into(),
+            author: "fsmc-fmu project".into(),
+            version: "1.0.0".into(),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 10.0,
                 step_size: 1e-3,
                 tolerance: None,
             },
-            log_categories: &[],
+            log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
-                               sections 9.1, 9.3 and 9.5 (SPEC A.1, 1.1, 3.1, 5.1)",
-                summary: SUMMARY,
-                equations: &[
+                               sections 9.1, 9.3 and 9.5 (SPEC A.1, 1.1, 3.1, 5.1)".into(),
+                summary: SUMMARY.into(),
+                equations: fmi2_export::texts(&[
                     "S(x1) = l (4/3 - m cos²(x1) / (mc + m))",
                     "f(x)  = (g sin x1 - m l x2² cos x1 sin x1 / (mc + m)) / S(x1)",
                     "g(x)  = (cos x1 / (mc + m)) / S(x1)",
@@ -226,22 +226,22 @@ impl Model for InvertedPendulum {
                     "disturbance = 1: d(t) = d_amp exp(-(t - d_center)² / (2 d_width²))   (9.1)",
                     "disturbance = 2: d(t) = -d_sine_amp sin(d_sine_omega t)   (9.5, the book's code subtracts the sine)",
                     "outputs: theta = x1, dtheta = x2, d = d(t) + d_ext",
-                ],
+                ]),
                 coupling: "Communication step 1 ms (the book's results are reproduced at 1 ms). \
                            The measured outputs theta and dtheta depend on no input, so a \
                            Gauss-Seidel master reads the plant first, then the controller; under \
-                           Jacobi coupling (libcosim) every connection adds one step of delay.",
+                           Jacobi coupling (libcosim) every connection adds one step of delay.".into(),
                 integration: "Classical RK4 with `substeps` equal substeps per communication \
                               step (default 10, i.e. 0.1 ms at a 1 ms step), with u and d_ext held \
                               over the step and d(t) evaluated at each stage time. Halving the \
-                              internal step changes the 10 s trajectory of 9.1 by less than 1e-9 rad.",
-                notes: &[
+                              internal step changes the 10 s trajectory of 9.1 by less than 1e-9 rad.".into(),
+                notes: fmi2_export::texts(&[
                     "Section 9.5's text writes +d and an initial angle of -pi/60; the book's code \
                      (followed here) subtracts d = 10 sin t and starts at +pi/60 (SPEC 5.1).",
                     "theta and dtheta start at theta0 and dtheta0 when initialization ends.",
-                ],
+                ]),
             },
-            resources: &[],
+            resources: Vec::new(),
         }
     }
 

@@ -157,43 +157,43 @@ impl Model for ServoPlant {
 
     fn meta() -> ModelMeta {
         ModelMeta {
-            model_identifier: "ServoPlant",
-            description: "Servo theta'' = -25 theta' + 133 u + E(t) with a Gaussian load disturbance (Liu Ch. 9, SPEC 2.1): plant of 9.2",
-            author: "fsmc-fmu project",
-            version: "1.0.0",
+            model_identifier: "ServoPlant".into(),
+            description: "Servo theta'' = -25 theta' + 133 u + E(t) with a Gaussian load disturbance (Liu Ch. 9, SPEC 2.1): plant of 9.2".into(),
+            author: "fsmc-fmu project".into(),
+            version: "1.0.0".into(),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 10.0,
                 step_size: 1e-3,
                 tolerance: None,
             },
-            log_categories: &[],
+            log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
-                               section 9.2 (SPEC 2.1)",
-                summary: SUMMARY,
-                equations: &[
+                               section 9.2 (SPEC 2.1)".into(),
+                summary: SUMMARY.into(),
+                equations: fmi2_export::texts(&[
                     "theta'' = -a theta' + b u + E(t) + d_ext          (book: a = 25, b = 133)",
                     "E(t) = E_amp exp(-(t - E_center)² / (2 E_width²))   (book: 200, 5 s, 0.5 s)",
                     "theta(0) = theta0 = 0.15 rad,  theta'(0) = dtheta0 = 0",
                     "outputs: theta, dtheta = theta', E = E(t) + d_ext",
-                ],
+                ]),
                 coupling: "Communication step 1 ms, Gauss-Seidel with the plant read first (its \
                            measured outputs theta and dtheta depend on no input). Section 9.2's \
                            fuzzy gain adaptation is driven by the chattering of s at the \
                            communication step, so its result depends on the step (SPEC 2.7): \
-                           use 1 ms to reproduce the book.",
+                           use 1 ms to reproduce the book.".into(),
                 integration: "Classical RK4 with `substeps` equal substeps per communication \
                               step (default 10, i.e. 0.1 ms at a 1 ms step), with u and d_ext \
-                              held over the step and E(t) evaluated at each stage time.",
-                notes: &[
+                              held over the step and E(t) evaluated at each stage time.".into(),
+                notes: fmi2_export::texts(&[
                     "Text/code disagreement (SPEC 2.1): the text writes theta'' = f + b (u + E); \
                      the book's code, followed here, adds E unscaled. Only then does the \
                      conventional gain K = D + eta = 201 exceed max |E| = 200.",
                     "theta and dtheta start at theta0 and dtheta0 when initialization ends.",
-                ],
+                ]),
             },
-            resources: &[],
+            resources: Vec::new(),
         }
     }
 

@@ -342,22 +342,22 @@ impl Model for TwoLinkManipulator {
 
     fn meta() -> ModelMeta {
         ModelMeta {
-            model_identifier: "TwoLinkManipulator",
-            description: "Two-link manipulator with joint friction 15 dq + 6 sgn(dq) (Liu Ch. 9, SPEC 4.1): plant of 9.4",
-            author: "fsmc-fmu project",
-            version: "1.0.0",
+            model_identifier: "TwoLinkManipulator".into(),
+            description: "Two-link manipulator with joint friction 15 dq + 6 sgn(dq) (Liu Ch. 9, SPEC 4.1): plant of 9.4".into(),
+            author: "fsmc-fmu project".into(),
+            version: "1.0.0".into(),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 10.0,
                 step_size: 2.5e-4,
                 tolerance: None,
             },
-            log_categories: &[],
+            log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
-                               section 9.4 (SPEC 4.1)",
-                summary: SUMMARY,
-                equations: &[
+                               section 9.4 (SPEC 4.1)".into(),
+                summary: SUMMARY.into(),
+                equations: fmi2_export::texts(&[
                     "H(q) q'' + C(q, q') q' + G(q) + F(q') = tau",
                     "H11 = (m1+m2) r1² + m2 r2² + 2 m2 r1 r2 cos q2",
                     "H12 = H21 = m2 r2² + m2 r1 r2 cos q2,   H22 = m2 r2²",
@@ -369,13 +369,13 @@ impl Model for TwoLinkManipulator {
                     "F_i = kv_i dq_i + kc_i sgn(dq_i)   (sgn = MATLAB sign, 0 at 0)",
                     "det H = m2 r1² r2² (m1 + m2 sin² q2) > 0",
                     "outputs: q1, dq1, q2, dq2 (states), F1, F2 = F(dq) at the current state",
-                ],
+                ]),
                 coupling: "Communication step 0.25 ms with the FuzzyFrictionCompensation \
                            controller: its adaptive loop is stiff (1/Gamma = 1e4). Measured: \
                            Gauss-Seidel (plant first) is stable up to 0.8 ms, Jacobi (libcosim, \
                            one step of delay per connection) only up to 0.42 ms; both are \
                            unstable at 1 ms (SPEC 6). The outputs depend on no input, so a \
-                           Gauss-Seidel master reads the plant first.",
+                           Gauss-Seidel master reads the plant first.".into(),
                 integration: "Classical RK4 with `substeps` equal substeps per communication \
                               step (default 10, i.e. 25 µs at 0.25 ms), tau held over the step. \
                               The mass matrix is factored by Cholesky at every stage; the step \
@@ -384,8 +384,8 @@ impl Model for TwoLinkManipulator {
                               a substep in which a joint rate changes sign is only first-order \
                               accurate, and there is no stiction model (friction is 0 only at \
                               exactly dq = 0), so a joint at rest under a small torque creeps \
-                              by chattering about dq = 0 at the substep scale.",
-                notes: &[
+                              by chattering about dq = 0 at the substep scale.".into(),
+                notes: fmi2_export::texts(&[
                     "The book's code writes C21 = C12*q1 (the joint POSITION, where the \
                      Christoffel symbols give C12*dq1) and G with cos q2 and without g. Both \
                      the plant and the controller of 9.4 use these terms, so the closed loop is \
@@ -399,9 +399,9 @@ impl Model for TwoLinkManipulator {
                      ends.",
                     "Inputs tau1, tau2 are the controller's outputs; F1, F2 are the true \
                      friction torques, to compare with the controller's estimates F1_hat, F2_hat.",
-                ],
+                ]),
             },
-            resources: &[],
+            resources: Vec::new(),
         }
     }
 

@@ -4,7 +4,7 @@
 //! hear of failures); warnings and the model's informational messages only when their
 //! category is enabled; `logCalls` traces each call when enabled.
 
-use crate::model::{Context, LogLevel, ModelMeta};
+use crate::model::{Context, LogLevel, ModelMeta, Text};
 use std::fmt;
 use std::path::Path;
 
@@ -42,7 +42,7 @@ impl LogSink for NoLog {
 /// The log categories of an instance and which of them are enabled.
 pub struct Logging {
     sink: Box<dyn LogSink>,
-    categories: Vec<&'static str>,
+    categories: Vec<Text>,
     enabled: Vec<bool>,
 }
 
@@ -76,10 +76,10 @@ impl Logging {
     /// Categories of the layer and of `meta`. `logging_on` enables every category except
     /// `logCalls` (the `loggingOn` argument of `fmi2Instantiate`).
     pub fn new(meta: &ModelMeta, sink: Box<dyn LogSink>, logging_on: bool) -> Logging {
-        let mut categories: Vec<&'static str> = LAYER_CATEGORIES.iter().map(|c| c.0).collect();
-        for (name, _) in meta.log_categories {
+        let mut categories: Vec<Text> = LAYER_CATEGORIES.iter().map(|c| Text::Borrowed(c.0)).collect();
+        for (name, _) in &meta.log_categories {
             if !categories.contains(name) {
-                categories.push(name);
+                categories.push(name.clone());
             }
         }
         let enabled = categories
@@ -94,7 +94,7 @@ impl Logging {
     }
 
     /// The known category names, layer's first.
-    pub fn categories(&self) -> &[&'static str] {
+    pub fn categories(&self) -> &[Text] {
         &self.categories
     }
 
@@ -113,14 +113,14 @@ impl Logging {
             self.enabled.iter_mut().for_each(|e| *e = on);
             return Ok(());
         }
-        if let Some(bad) = names.iter().find(|n| !self.categories.contains(n)) {
+        if let Some(bad) = names.iter().find(|n| !self.categories.iter().any(|c| c == **n)) {
             return Err(format!(
                 "unknown log category \"{bad}\"; the categories of this FMU are: {}",
                 self.categories.join(", ")
             ));
         }
         for n in names {
-            if let Some(i) = self.categories.iter().position(|c| c == n) {
+            if let Some(i) = self.categories.iter().position(|c| c == *n) {
                 self.enabled[i] = on;
             }
         }
@@ -202,26 +202,26 @@ pub(crate) mod tests {
 
     fn meta() -> ModelMeta {
         ModelMeta {
-            model_identifier: "T",
-            description: "",
-            author: "",
-            version: "1",
+            model_identifier: "T".into(),
+            description: "".into(),
+            author: "".into(),
+            version: "1".into(),
             default_experiment: crate::DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 1.0,
                 step_size: 0.1,
                 tolerance: None,
             },
-            log_categories: &[("logModel", "model messages")],
+            log_categories: crate::log_categories(&[("logModel", "model messages")]),
             documentation: crate::Documentation {
-                book_section: "",
-                summary: "",
-                equations: &[],
-                coupling: "",
-                integration: "",
-                notes: &[],
+                book_section: "".into(),
+                summary: "".into(),
+                equations: Vec::new(),
+                coupling: "".into(),
+                integration: "".into(),
+                notes: Vec::new(),
             },
-            resources: &[],
+            resources: Vec::new(),
         }
     }
 

@@ -103,7 +103,7 @@ pub fn check(iface: &Interface) -> Result<(), InvalidInterface> {
 
 fn check_meta(iface: &Interface, p: &mut Vec<String>) {
     let m = &iface.meta;
-    let id = m.model_identifier;
+    let id = &*m.model_identifier;
     let c_ident = id.chars().next().is_some_and(|c| c == '_' || c.is_ascii_alphabetic())
         && id.chars().all(|c| c == '_' || c.is_ascii_alphanumeric());
     if !c_ident {
@@ -129,13 +129,13 @@ fn check_meta(iface: &Interface, p: &mut Vec<String>) {
     }
     let layer = [crate::LOG_WARNING, crate::LOG_ERROR, crate::LOG_FATAL, crate::LOG_CALLS];
     let mut cats: HashSet<&str> = layer.into_iter().collect();
-    for (name, _) in m.log_categories {
+    for (name, _) in &m.log_categories {
         if !cats.insert(name) {
             p.push(format!("log category {name} declared twice (or clashes with the layer's)"));
         }
     }
     let mut files = HashSet::new();
-    for r in m.resources {
+    for r in &m.resources {
         let bad = r.name.is_empty()
             || r.name.contains(['/', '\\'])
             || r.name == "."
@@ -143,7 +143,7 @@ fn check_meta(iface: &Interface, p: &mut Vec<String>) {
         if bad {
             p.push(format!("resource name {:?} must be a plain file name", r.name));
         }
-        if !files.insert(r.name) {
+        if !files.insert(&*r.name) {
             p.push(format!("resource {} listed twice", r.name));
         }
     }

@@ -120,11 +120,11 @@ fn write_all(w: &mut W, iface: &Interface) -> R {
         "fmiModelDescription",
         &[
             ("fmiVersion", s("2.0")),
-            ("modelName", s(m.model_identifier)),
+            ("modelName", s(&m.model_identifier)),
             ("guid", crate::guid::guid(iface)),
-            ("description", s(m.description)),
-            ("author", s(m.author)),
-            ("version", s(m.version)),
+            ("description", s(&m.description)),
+            ("author", s(&m.author)),
+            ("version", s(&m.version)),
             ("generationTool", s(GENERATION_TOOL)),
             ("generationDateAndTime", s(GENERATION_DATE_AND_TIME)),
             ("variableNamingConvention", s(naming_convention(iface))),
@@ -146,7 +146,7 @@ fn co_simulation(w: &mut W, iface: &Interface) -> R {
         w,
         "CoSimulation",
         &[
-            ("modelIdentifier", s(iface.meta.model_identifier)),
+            ("modelIdentifier", s(&iface.meta.model_identifier)),
             ("needsExecutionTool", s("false")),
             ("canHandleVariableCommunicationStepSize", s("true")),
             ("canInterpolateInputs", s("false")),
@@ -199,7 +199,7 @@ fn unit_definitions(w: &mut W, iface: &Interface) -> R {
 
 fn log_categories(w: &mut W, iface: &Interface) -> R {
     open(w, "LogCategories", &[])?;
-    let model = iface.meta.log_categories.iter().copied();
+    let model = iface.meta.log_categories.iter().map(|(n, d)| (&**n, &**d));
     for (name, description) in LAYER_LOG_CATEGORIES.into_iter().chain(model) {
         empty(w, "Category", &[("name", s(name)), ("description", s(description))])?;
     }

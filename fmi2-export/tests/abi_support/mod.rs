@@ -52,26 +52,26 @@ impl Model for Lag {
 
     fn meta() -> ModelMeta {
         ModelMeta {
-            model_identifier: "Lag",
-            description: "first-order lag for the ABI tests",
-            author: "tests",
-            version: "1",
+            model_identifier: "Lag".into(),
+            description: "first-order lag for the ABI tests".into(),
+            author: "tests".into(),
+            version: "1".into(),
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: 1.0,
                 step_size: 0.1,
                 tolerance: None,
             },
-            log_categories: &[("logModel", "messages of the lag")],
+            log_categories: fmi2_export::log_categories(&[("logModel", "messages of the lag")]),
             documentation: Documentation {
-                book_section: "none",
-                summary: "test model",
-                equations: &["dx/dt = (K u - x)/T", "y = x + d u"],
-                coupling: "any",
-                integration: "exact",
-                notes: &[],
+                book_section: "none".into(),
+                summary: "test model".into(),
+                equations: fmi2_export::texts(&["dx/dt = (K u - x)/T", "y = x + d u"]),
+                coupling: "any".into(),
+                integration: "exact".into(),
+                notes: Vec::new(),
             },
-            resources: &[],
+            resources: Vec::new(),
         }
     }
 

@@ -118,12 +118,7 @@ pub fn cycles(n: usize, filter: Option<String>) -> i32 {
                 println!("| {} | {n} | {} | {} | {per:.1} | {:.1} s |", u.name(), a / 1024, b / 1024, t.elapsed().as_secs_f64());
                 // A page (4 KiB) of allocator slack over the whole run is not a leak; a
                 // leak of even one small allocation per cycle shows as >= 16 bytes.
-                let fis2fmu = u.dir.path().join("resources/fis2fmu.toml").is_file();
-                if per >= 16.0 && fis2fmu {
-                    // Known, reported: FisController interns its interface texts with
-                    // Box::leak once per load of the binary (docs/robustness.md).
-                    eprintln!("PENDING {}: resident set grew by {per:.1} bytes per load cycle (FisController's leaked interned strings)", u.name());
-                } else if per >= 16.0 {
+                if per >= 16.0 {
                     findings.push(format!("{}: resident set grew by {per:.1} bytes per cycle over {n} cycles", u.name()));
                 }
             }
