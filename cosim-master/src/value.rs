@@ -176,18 +176,10 @@ pub fn write_real(out: &mut impl fmt::Write, v: f64) -> fmt::Result {
 }
 
 /// A fixed buffer for the `{:e}` text of one f64 (at most 24 bytes).
+#[derive(Default)]
 struct StackText {
     buf: [u8; 32],
     len: usize,
-}
-
-impl Default for StackText {
-    fn default() -> Self {
-        StackText {
-            buf: [0; 32],
-            len: 0,
-        }
-    }
 }
 
 impl StackText {
