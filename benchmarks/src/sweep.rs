@@ -2,7 +2,8 @@
 //! pole mass m and length l varied within +-30 % (the controller keeps its nominal model),
 //! summarised per run (RMS of theta - theta_ref over t >= 2 s, max |u|) without recording
 //! the trajectories. The master loads the FMUs once and instantiates them per run; the floor
-//! creates its two models per run.
+//! creates its two models per run. The master side uses the in-memory API the sweeps use
+//! (`master::run_with_parameters`: the FMUs stay loaded, nothing is cloned per run).
 
 use std::path::Path;
 use std::time::Instant;
@@ -67,16 +68,16 @@ fn master_side(sys: &System, runs: usize, stop: f64) -> Result<(f64, Vec<(f64, f
         .map(|p| sys.port_by_path(p))
         .collect::<CosimResult<Vec<_>>>()
         .map_err(|e| e.to_string())?;
+    let port = |p: &str| sys.port_by_path(p).map_err(|e| e.to_string());
+    let (m_port, l_port) = (port("plant.m")?, port("plant.l")?);
     let opts = options(stop, 1e-3, Algorithm::GaussSeidel);
     let mut out = Vec::with_capacity(runs);
     let t = Instant::now();
     for i in 0..runs {
         let (m, l) = sample(i);
-        let mut run = sys.clone();
-        run.override_parameter(&format!("plant.m={m}")).map_err(|e| e.to_string())?;
-        run.override_parameter(&format!("plant.l={l}")).map_err(|e| e.to_string())?;
+        let overrides = [(m_port, Value::Real(m)), (l_port, Value::Real(l))];
         let mut s = Summary::default();
-        out.push(match master::run(&run, &opts, &observed, &mut s) {
+        out.push(match master::run_with_parameters(sys, &opts, &overrides, &observed, &mut s) {
             Ok(()) => (s.rms(), s.max_u),
             Err(_) => (f64::NAN, f64::NAN),
         });
