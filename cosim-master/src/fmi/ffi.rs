@@ -14,6 +14,7 @@
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::path::Path;
 use std::ptr;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 use fmi_sys::fmi2 as sys;
@@ -39,11 +40,19 @@ const MAX_BUFFERED_MESSAGES: usize = 1000;
 #[derive(Debug, Default)]
 pub(crate) struct LogBuffer {
     messages: Mutex<Vec<LogMessage>>,
+    /// Set by every push, cleared by a drain: most FMI calls log nothing, and then a drain
+    /// is one atomic swap instead of a lock (it runs after every call).
+    pending: AtomicBool,
 }
 
 impl LogBuffer {
     /// Takes every message received since the last drain.
     pub fn drain(&self) -> Vec<LogMessage> {
+        // A push sets `pending` after its message is in (under the lock), so a message is
+        // never missed: one pushed after the swap is taken now or by the next drain.
+        if !self.pending.swap(false, Ordering::AcqRel) {
+            return Vec::new();
+        }
         match self.messages.lock() {
             Ok(mut m) => std::mem::take(&mut *m),
             Err(poisoned) => std::mem::take(&mut *poisoned.into_inner()),
@@ -59,6 +68,7 @@ impl LogBuffer {
             m.remove(0);
         }
         m.push(msg);
+        self.pending.store(true, Ordering::Release);
     }
 }
 
