@@ -814,11 +814,16 @@ impl<M: Model> Instance<M> {
                     )
                     .into());
                 }
+                // The step starts from outputs consistent with the inputs at tc (a model may
+                // integrate what `outputs` computed, e.g. a PI term), even when the host set
+                // inputs and stepped without reading any output.
+                s.refresh()?;
                 copy_store(&mut s.backup, &s.store);
-                let stepped = s.call_model(|m, _, st, c| {
-                    m.do_step(tc, h, st, c)?;
-                    m.outputs(end, st, c)
-                });
+                // Outputs at `end` are computed lazily, at the first read after the step: a
+                // Gauss-Seidel host sets new inputs before it reads a direct-feedthrough
+                // output, so computing them here with the old inputs would be work thrown away
+                // (for a fuzzy controller, one rule-base evaluation per step).
+                let stepped = s.call_model(|m, _, st, c| m.do_step(tc, h, st, c));
                 if let Err(e) = stepped {
                     copy_store(&mut s.store, &s.backup);
                     return Err(e);
@@ -834,7 +839,7 @@ impl<M: Model> Instance<M> {
                 }
                 s.time = end;
                 s.last_successful_time = end;
-                s.needs_outputs = false;
+                s.needs_outputs = true;
                 Ok(())
             },
         )

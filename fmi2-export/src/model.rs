@@ -178,7 +178,8 @@ pub struct InterfaceSource<'a> {
 /// Call order: [`Model::declare`] (once per instantiation), [`Model::new`] at `fmi2Instantiate`,
 /// [`Model::initialize`] at `fmi2ExitInitializationMode` (and before the first output read in
 /// initialization mode), [`Model::outputs`] whenever outputs are read after inputs changed,
-/// [`Model::do_step`] at `fmi2DoStep` (followed by [`Model::outputs`] at the new time), and
+/// [`Model::do_step`] at `fmi2DoStep` (preceded by [`Model::outputs`] at `t` if the inputs changed
+/// since the outputs were last computed; the outputs at `t + h` are computed when first read), and
 /// [`Model::restored`] after `fmi2SetFMUstate`, `fmi2DeSerializeFMUstate` or `fmi2Reset`.
 pub trait Model: Sized + Send + 'static {
     /// Handles to the declared variables (`Clone` rather than `Copy` so that a model whose
@@ -220,8 +221,9 @@ pub trait Model: Sized + Send + 'static {
     /// states. Must not change states.
     fn outputs(&mut self, t: f64, store: &mut Store, ctx: &mut dyn Context) -> ModelResult;
 
-    /// Advance states from `t` to `t + h` with the inputs held. On error the layer restores the
-    /// store as it was before the call.
+    /// Advance states from `t` to `t + h` with the inputs held. The outputs in the store are
+    /// those at `t` for the current inputs. On error the layer restores the store as it was
+    /// before the call.
     fn do_step(&mut self, t: f64, h: f64, store: &mut Store, ctx: &mut dyn Context) -> ModelResult;
 
     /// Rebuild anything cached outside the store (e.g. a parsed rule base) after the store was

@@ -133,6 +133,15 @@ impl<M: Model> Runner<M> {
         self.model.outputs(self.time, &mut self.store, &mut self.ctx)
     }
 
+    /// Advance the states from the current time to `t_next` without computing the outputs
+    /// there (as the export layer does: outputs are computed when next needed).
+    pub fn advance_to(&mut self, t_next: f64) -> ModelResult {
+        let h = t_next - self.time;
+        self.model.do_step(self.time, h, &mut self.store, &mut self.ctx)?;
+        self.time = t_next;
+        Ok(())
+    }
+
     /// Copy the named Real variables of `from` into this runner: `(from_name, to_name)` pairs.
     pub fn take_reals<O: Model>(&mut self, from: &Runner<O>, links: &[(&str, &str)]) {
         for (src, dst) in links {
@@ -190,8 +199,8 @@ pub fn run_loop<P: Model, C: Model>(
             break;
         }
         let t_next = (k + 1) as f64 * h;
-        plant.step_to(t_next)?;
-        ctrl.step_to(t_next)?;
+        plant.advance_to(t_next)?;
+        ctrl.advance_to(t_next)?;
     }
     Ok(())
 }

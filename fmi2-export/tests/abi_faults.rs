@@ -86,7 +86,8 @@ fn a_non_finite_result_is_rejected_and_a_saved_state_recovers() {
     assert_eq!(i.step(0.1, 0.1), ERROR);
     let m = host.last_error();
     assert!(
-        m.starts_with("fmi2DoStep: y = NaN, x = NaN after the step from 0.1 s to 0.2")
+        // The state x is checked at the step; the output y is computed when next read.
+        m.starts_with("fmi2DoStep: x = NaN after the step from 0.1 s to 0.2")
             && m.contains("restored to those at 0.1 s"),
         "{m}"
     );
