@@ -21,26 +21,26 @@ pub struct DemoVars;
 /// The demo model's facts.
 pub fn meta() -> ModelMeta {
     ModelMeta {
-    model_identifier: "Demo".into(),
-    description: "Demo model <for> \"tests\" & checks".into(),
-    author: "Tests".into(),
-    version: "0.1.0".into(),
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 10.0,
-        step_size: 0.001,
-        tolerance: Some(1e-6),
-    },
-    log_categories: fmi2_export::log_categories(&[("logDemo", "Demo messages")]),
-    documentation: Documentation {
-        book_section: "9.1 (Liu, Ch. 9)".into(),
-        summary: "A <b>demo</b> model.".into(),
-        equations: fmi2_export::texts(&["x' = -a x + u", "y = x < 1 && z > 2"]),
-        coupling: "1 ms, Gauss-Seidel".into(),
-        integration: "RK4, 10 substeps".into(),
-        notes: fmi2_export::texts(&["Note one.", "Note two."]),
-    },
-    resources: vec![Resource::fixed("rules.fis", b"[System]\nName='demo'\n")],
+        model_identifier: "Demo".into(),
+        description: "Demo model <for> \"tests\" & checks".into(),
+        author: "Tests".into(),
+        version: "0.1.0".into(),
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 10.0,
+            step_size: 0.001,
+            tolerance: Some(1e-6),
+        },
+        log_categories: fmi2_export::log_categories(&[("logDemo", "Demo messages")]),
+        documentation: Documentation {
+            book_section: "9.1 (Liu, Ch. 9)".into(),
+            summary: "A <b>demo</b> model.".into(),
+            equations: fmi2_export::texts(&["x' = -a x + u", "y = x < 1 && z > 2"]),
+            coupling: "1 ms, Gauss-Seidel".into(),
+            integration: "RK4, 10 substeps".into(),
+            notes: fmi2_export::texts(&["Note one.", "Note two."]),
+        },
+        resources: vec![Resource::fixed("rules.fis", b"[System]\nName='demo'\n")],
     }
 }
 
