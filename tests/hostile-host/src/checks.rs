@@ -77,7 +77,20 @@ fn step_checked(inst: &mut Instance<'_>, vars: &Vars, t0: f64, h: f64, n: usize,
         let lines = inst.log.drain();
         match s {
             OK | WARNING => {
-                let after = inst.get_reals(&vrs).map_err(|e| format!("{what}: {e}"))?;
+                // Outputs at the new time are computed at this first read (the layer computes
+                // them lazily); one that cannot be computed is refused here with one message,
+                // the values left as they were.
+                let mut after = vec![0.0; vrs.len()];
+                // SAFETY: both arrays have vrs.len() elements.
+                let g = unsafe { inst.bin.b.fmi2GetReal(inst.c, vrs.as_ptr(), vrs.len(), after.as_mut_ptr()) } as i32;
+                let lines = inst.log.drain();
+                if g == ERROR {
+                    one_error(&lines, what)?;
+                    return Ok(false);
+                }
+                if g != OK && g != WARNING {
+                    return Err(format!("{what}: fmi2GetReal after the step returned {g}: {lines:?}"));
+                }
                 check_finite(vars, &after, what)?;
                 t += h;
             }
