@@ -23,7 +23,13 @@ agree bit for bit (the tests allow 1e-12). The semantics, shared with ``cosim``:
   record, then read every connection's start (propagation order) and only then set every end;
   each connection delays its signal by one step.
 * **Record.** ``time`` then ``<component>.<variable>`` for every output, ``.ssd`` component order
-  then ``modelDescription.xml`` order, floats as ``repr`` (see :mod:`fsmc_tools.results`).
+  then ``modelDescription.xml`` order, or the variables ``--record`` names (any variable, in the
+  order given, as ``cosim run --record``). Reals as ``repr``, Integers as integers, Booleans as
+  ``1``/``0``, Strings as text, quoted as ``cosim``'s recorder quotes them (see
+  :mod:`fsmc_tools.results`), so the two masters write the same bytes.
+* **Strings** cross the FMI boundary as UTF-8: fmpy's ``setString`` takes ``str`` and encodes
+  it; ``getString`` gives ``bytes``, decoded as ``cosim`` does (invalid UTF-8 replaced by
+  U+FFFD, NULL read as ""). A String with a NUL character cannot be set (C strings end there).
 """
 
 from __future__ import annotations
@@ -83,7 +89,9 @@ class Instance:
             return self.slave.getInteger([v.valueReference])[0]
         if t == "Boolean":
             return bool(self.slave.getBoolean([v.valueReference])[0])
-        return self.slave.getString([v.valueReference])[0].decode()
+        raw = self.slave.getString([v.valueReference])[0]
+        # cosim: NULL reads as "", invalid UTF-8 as U+FFFD (CStr::to_string_lossy)
+        return "" if raw is None else raw.decode("utf-8", errors="replace")
 
     def set(self, v, value) -> None:
         t = v.type
@@ -94,7 +102,13 @@ class Instance:
         elif t == "Boolean":
             self.slave.setBoolean([v.valueReference], [bool(value)])
         else:
-            self.slave.setString([v.valueReference], [str(value).encode()])
+            # fmpy's setString encodes each str as UTF-8 itself: hand it the str
+            if not isinstance(value, str):
+                raise MasterError(f"{self.name}.{v.name} is String but the value {value!r} "
+                                  "is not")
+            if "\0" in value:
+                raise MasterError(f"{self.name}.{v.name}: the string contains a NUL character")
+            self.slave.setString([v.valueReference], [value])
 
 
 def parse_override(text: str) -> tuple[str, str, str]:
@@ -126,7 +140,9 @@ def convert(text: str, type_: str, where: str):
 class Master:
     """A loaded system, ready to run (see the module docstring for the semantics)."""
 
-    def __init__(self, system: System, workdir: Path):
+    def __init__(self, system: System, workdir: Path, record: list[str] | None = None):
+        """``record``: the ``--record`` lists (``comp.var`` separated by commas); empty or None
+        records every output."""
         self.system = system
         self.instances: list[Instance] = []
         self._extracted: dict[Path, tuple[object, Path]] = {}
@@ -164,6 +180,7 @@ class Master:
         self.order = self._dependency_order()
         # (end component, end variable) -> (factor, offset); empty when nothing converts
         self.conversions = unit_conversions(self.system.ssd_path, self.connections)
+        self.recorded = self._recorded(record or [])
 
     # --- wiring ---------------------------------------------------------------------------------
     def _resolve_connections(self):
@@ -217,12 +234,30 @@ class Master:
                 "depends directly on an input): declare exact ModelStructure dependencies, or "
                 "run with --algorithm jacobi")
 
+    def _recorded(self, lists: list[str]) -> list[tuple[Instance, object]]:
+        """The recorded variables as cosim chooses them (recorder.rs ``default_columns`` and
+        ``parse_columns``): every output, or each ``comp.var`` of the lists (split at commas,
+        trimmed, empty items skipped), any causality, in the order given."""
+        names = [s.strip() for text in lists for s in text.split(",") if s.strip()]
+        if not names:
+            return [(i, v) for i in self.instances for v in i.outputs]
+        out = []
+        for name in names:
+            if "." not in name:
+                raise MasterError(f"--record {name!r} is not of the form component.variable")
+            comp, var = name.split(".", 1)
+            if comp not in self.by_name:
+                raise MasterError(f"--record {name!r}: no component {comp!r} (components: "
+                                  f"{', '.join(self.by_name)})")
+            out.append((self.by_name[comp], self.by_name[comp].var(var)))
+        return out
+
     # --- phases --------------------------------------------------------------------------------
     def columns(self) -> list[str]:
-        return [f"{i.name}.{v.name}" for i in self.instances for v in i.outputs]
+        return [f"{i.name}.{v.name}" for i, v in self.recorded]
 
     def record(self) -> list:
-        return [i.get(v) for i in self.instances for v in i.outputs]
+        return [i.get(v) for i, v in self.recorded]
 
     def propagate(self, order) -> None:
         if self.conversions:
@@ -420,12 +455,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("-p", "--parameter", "--param", dest="param", action="append", default=[],
                     metavar="COMP.VAR=VALUE",
                     help="override a parameter after the SSP bindings (repeatable)")
+    ap.add_argument("--record", action="append", default=[], metavar="COMP.VAR,...",
+                    help="variables to record, comma-separated, any causality (repeatable; "
+                    "default: every output of every component)")
     ap.add_argument("--time-base", choices=("seconds", "ns"), default="seconds",
                     help="seconds: t_k = start + k*H (cosim); ns: libcosim's integer nanoseconds")
     args = ap.parse_args(argv)
     workdir = Path(tempfile.mkdtemp(prefix="fmpy_master-"))
     try:
-        master = Master(load_system(args.system), workdir)
+        master = Master(load_system(args.system), workdir, args.record)
         n = master.run(Path(args.output), args.algorithm, args.step, args.stop, args.param,
                        args.start, args.time_base)
     except (MasterError, SspError) as err:
