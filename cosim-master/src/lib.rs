@@ -10,7 +10,8 @@
 //! * [`schedule`]: the propagation order from declared output dependencies,
 //!   and algebraic-loop detection;
 //! * [`master`]: initialization and fixed-step stepping (Gauss-Seidel or
-//!   Jacobi), with the exact call sequence documented there;
+//!   Jacobi), with the exact call sequence documented there; the private
+//!   `exchange` module moves values along the connections (batched per component);
 //! * [`recorder`]: CSV output;
 //! * [`sweep`]: robustness sweeps (many runs in parallel, per-run metrics).
 //!
@@ -19,6 +20,7 @@
 #![deny(missing_docs)]
 
 pub mod error;
+mod exchange;
 pub mod fmi;
 pub mod master;
 pub mod recorder;

@@ -19,6 +19,9 @@
 //! 5. propagate: for each connection in `P`: `v = fmi2Get<T>(start)`,
 //!    `fmi2Set<T>(end, c(v))`, `c` the connection's [`crate::system::Conversion`]
 //!    (identity unless units differ or SSP gives a linear transformation);
+//!    consecutive Real connections of `P` that leave one component are read with
+//!    one `fmi2GetReal` and written with one `fmi2SetReal` per receiving
+//!    component (same values: see `exchange.rs`);
 //! 6. for each `C_i`: `fmi2ExitInitializationMode`;
 //! 7. propagate again (as 5); observe at `t0`;
 //! 8. for k = 0..N-1:
@@ -39,6 +42,7 @@
 //! state, so the values are those of one call per variable.
 
 use crate::error::{Error, Result};
+use crate::exchange::Exchange;
 use crate::fmi::{Instance, LogLevel};
 use crate::system::{Port, System};
 use crate::value::{Value, VarType};
@@ -240,20 +244,20 @@ pub fn run_with_parameters(
             })?;
         }
     }
+    let mut exchange = Exchange::new(system, &order);
     for inst in &mut instances {
         inst.enter_initialization_mode()?;
     }
-    propagate(system, &mut instances, &order, options.start)?;
+    exchange.propagate(system, &mut instances, options.start)?;
     for inst in &mut instances {
         inst.exit_initialization_mode()?;
     }
-    propagate(system, &mut instances, &order, options.start)?;
+    exchange.propagate(system, &mut instances, options.start)?;
     let mut values = Vec::with_capacity(observed.len());
     let mut observation = Observation::new(system, observed);
     observation.read(system, &mut instances, &mut values)?;
     observer.observe(grid.at(0), &values)?;
 
-    let mut pending: Vec<Value> = Vec::with_capacity(system.links.len());
     for k in 0..grid.steps() {
         let (t, t_next) = (grid.at(k), grid.at(k + 1));
         for inst in &mut instances {
@@ -262,7 +266,7 @@ pub fn run_with_parameters(
         let record = (k + 1) % decimate == 0;
         match options.algorithm {
             Algorithm::GaussSeidel => {
-                propagate(system, &mut instances, &order, t_next)?;
+                exchange.propagate(system, &mut instances, t_next)?;
                 if record {
                     observation.read(system, &mut instances, &mut values)?;
                     observer.observe(t_next, &values)?;
@@ -273,16 +277,7 @@ pub fn run_with_parameters(
                     observation.read(system, &mut instances, &mut values)?;
                     observer.observe(t_next, &values)?;
                 }
-                pending.clear();
-                for &l in &order {
-                    let link = system.links[l];
-                    let v = get(system, &mut instances, link.from)?;
-                    pending.push(link.conversion.apply(v));
-                }
-                for (&l, v) in order.iter().zip(&pending) {
-                    let link = system.links[l];
-                    set(system, &mut instances, link.to, v)?;
-                }
+                exchange.exchange_delayed(system, &mut instances, t_next)?;
             }
         }
     }
@@ -292,7 +287,7 @@ pub fn run_with_parameters(
     Ok(())
 }
 
-fn annotate(e: Error, context: &str) -> Error {
+pub(crate) fn annotate(e: Error, context: &str) -> Error {
     match e {
         Error::Fmi {
             instance,
@@ -316,26 +311,6 @@ fn get(system: &System, instances: &mut [Instance], port: Port) -> Result<Value>
     instances[port.component].get(system.variable(port))
 }
 
-fn set(system: &System, instances: &mut [Instance], port: Port, value: &Value) -> Result<()> {
-    instances[port.component].set(system.variable(port), value)
-}
-
-fn propagate(system: &System, instances: &mut [Instance], order: &[usize], t: f64) -> Result<()> {
-    for &l in order {
-        let link = system.links[l];
-        let context = || {
-            format!(
-                "propagating {} -> {} at t={t}",
-                system.port_name(link.from),
-                system.port_name(link.to)
-            )
-        };
-        let v = get(system, instances, link.from).map_err(|e| annotate(e, &context()))?;
-        let v = link.conversion.apply(v);
-        set(system, instances, link.to, &v).map_err(|e| annotate(e, &context()))?;
-    }
-    Ok(())
-}
 
 /// How the observed variables are read: the Real ones of each component in one call.
 struct Observation {

@@ -59,6 +59,13 @@ impl LogBuffer {
         }
     }
 
+    /// Whether a message arrived since the last drain (one load: the check after every
+    /// call of the stepping loop, where messages are rare).
+    #[inline]
+    pub fn is_pending(&self) -> bool {
+        self.pending.load(Ordering::Acquire)
+    }
+
     fn push(&self, msg: LogMessage) {
         let mut m = match self.messages.lock() {
             Ok(m) => m,
@@ -356,6 +363,12 @@ impl RawInstance {
     /// The messages logged since the last call to this method.
     pub fn drain_log(&self) -> Vec<LogMessage> {
         self.log.drain()
+    }
+
+    /// Whether messages are waiting for [`Self::drain_log`].
+    #[inline]
+    pub fn log_pending(&self) -> bool {
+        self.log.is_pending()
     }
 
     fn f(&self) -> &Functions {

@@ -253,7 +253,18 @@ impl Instance {
         &self.fmu
     }
 
+    #[inline]
     fn check(&self, call: &str, status: ffi::RawStatus) -> Result<()> {
+        // The common case of the stepping loop: fmi2OK and nothing logged.
+        if status == ffi::OK && !self.raw.log_pending() {
+            return Ok(());
+        }
+        self.check_messages(call, status)
+    }
+
+    /// [`Self::check`] when the FMU logged something or did not return fmi2OK.
+    #[cold]
+    fn check_messages(&self, call: &str, status: ffi::RawStatus) -> Result<()> {
         let log = self.raw.drain_log();
         if status == ffi::OK || status == ffi::WARNING {
             if status == ffi::WARNING && log.is_empty() && self.log_level != LogLevel::Quiet {
