@@ -432,16 +432,24 @@ impl<M: Model> Instance<M> {
     /// are restored to those before the call (so getters in the `Error` state that follows
     /// read finite values, never a half-computed store) and the call fails.
     fn refresh(&mut self) -> Result<(), Fail> {
-        let in_init = self.state == FsmState::InitializationMode;
-        if !(in_init || self.state == FsmState::StepComplete) {
-            return Ok(());
-        }
-        if !(self.needs_outputs || in_init && self.needs_init) {
+        if !self.refresh_due() {
             return Ok(());
         }
         // No allocation: the backup's buffers are reused.
         copy_store(&mut self.backup, &self.store);
-        let result = self.recompute(in_init);
+        self.recompute_or_restore()
+    }
+
+    /// Whether the outputs in the store are stale for the current parameters and inputs.
+    fn refresh_due(&self) -> bool {
+        let in_init = self.state == FsmState::InitializationMode;
+        (in_init || self.state == FsmState::StepComplete)
+            && (self.needs_outputs || in_init && self.needs_init)
+    }
+
+    /// [`Self::recompute`]; on failure the store is put back as the backup holds it.
+    fn recompute_or_restore(&mut self) -> Result<(), Fail> {
+        let result = self.recompute(self.state == FsmState::InitializationMode);
         if result.is_err() {
             copy_store(&mut self.store, &self.backup);
         }
@@ -814,11 +822,18 @@ impl<M: Model> Instance<M> {
                     )
                     .into());
                 }
-                // The step starts from outputs consistent with the inputs at tc (a model may
-                // integrate what `outputs` computed, e.g. a PI term), even when the host set
-                // inputs and stepped without reading any output.
-                s.refresh()?;
+                // One backup of the values before the call serves the whole step (buffers
+                // reused, no allocation).
                 copy_store(&mut s.backup, &s.store);
+                // The step starts from outputs consistent with the inputs at tc when the model
+                // integrates what `outputs` computed (e.g. a PI term), even if the host set
+                // inputs and stepped without reading any output.
+                if M::STEP_READS_OUTPUTS && s.refresh_due() {
+                    if let Err(e) = s.recompute_or_restore() {
+                        s.needs_outputs = true;
+                        return Err(e);
+                    }
+                }
                 // Outputs at `end` are computed lazily, at the first read after the step: a
                 // Gauss-Seidel host sets new inputs before it reads a direct-feedthrough
                 // output, so computing them here with the old inputs would be work thrown away
@@ -826,11 +841,13 @@ impl<M: Model> Instance<M> {
                 let stepped = s.call_model(|m, _, st, c| m.do_step(tc, h, st, c));
                 if let Err(e) = stepped {
                     copy_store(&mut s.store, &s.backup);
+                    s.needs_outputs = true;
                     return Err(e);
                 }
                 if let Some(values) = s.non_finite() {
                     // Error path only: name every non-finite value, then restore.
                     copy_store(&mut s.store, &s.backup);
+                    s.needs_outputs = true;
                     return Err(Fail::Broken(format!(
                         "{values} after the step from {tc} s to {end} s; the step was rejected and \
                          the values restored to those at {tc} s (reduce the step size or check \

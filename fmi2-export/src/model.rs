@@ -179,12 +179,22 @@ pub struct InterfaceSource<'a> {
 /// [`Model::initialize`] at `fmi2ExitInitializationMode` (and before the first output read in
 /// initialization mode), [`Model::outputs`] whenever outputs are read after inputs changed,
 /// [`Model::do_step`] at `fmi2DoStep` (preceded by [`Model::outputs`] at `t` if the inputs changed
-/// since the outputs were last computed; the outputs at `t + h` are computed when first read), and
+/// since the outputs were last computed and [`Model::STEP_READS_OUTPUTS`] is true; the outputs
+/// at `t + h` are computed when first read), and
 /// [`Model::restored`] after `fmi2SetFMUstate`, `fmi2DeSerializeFMUstate` or `fmi2Reset`.
 pub trait Model: Sized + Send + 'static {
     /// Handles to the declared variables (`Clone` rather than `Copy` so that a model whose
     /// interface comes from its resources can hold its variable lists here).
     type Vars: Clone + Send + Sync + 'static;
+
+    /// Whether [`Model::do_step`] reads values that [`Model::outputs`] computes (a controller
+    /// integrating its own output, a memory of the last sliding variable). With `true` (the
+    /// default) the layer brings the outputs up to date before a step whose inputs changed
+    /// since they were last computed. A model whose step reads only its states, parameters and
+    /// inputs (the plants: RK4 from the held inputs) sets `false` and saves that evaluation;
+    /// what a host reads is the same either way, since the outputs at `t + h` are computed
+    /// when first read after the step.
+    const STEP_READS_OUTPUTS: bool = true;
 
     /// Fixed facts: identifier, description, default experiment, documentation, resources.
     fn meta() -> ModelMeta;
@@ -221,9 +231,9 @@ pub trait Model: Sized + Send + 'static {
     /// states. Must not change states.
     fn outputs(&mut self, t: f64, store: &mut Store, ctx: &mut dyn Context) -> ModelResult;
 
-    /// Advance states from `t` to `t + h` with the inputs held. The outputs in the store are
-    /// those at `t` for the current inputs. On error the layer restores the store as it was
-    /// before the call.
+    /// Advance states from `t` to `t + h` with the inputs held. If [`Model::STEP_READS_OUTPUTS`]
+    /// is true, the outputs in the store are those at `t` for the current inputs. On error the
+    /// layer restores the store as it was before the call.
     fn do_step(&mut self, t: f64, h: f64, store: &mut Store, ctx: &mut dyn Context) -> ModelResult;
 
     /// Rebuild anything cached outside the store (e.g. a parsed rule base) after the store was

@@ -612,3 +612,15 @@ fn instances_live_on_several_threads() {
         assert!((x - analytic_x(2.0, k as f64, 0.5, 1.0)).abs() < 1e-12);
     }
 }
+
+#[test]
+fn outputs_are_brought_up_to_date_before_a_step() {
+    // Lag keeps the default `STEP_READS_OUTPUTS = true`: each of the ten steps follows a new
+    // input, so each evaluates the outputs at its start, plus the read after the last one.
+    let host = Host::new();
+    let i = host.instantiate("reads-outputs");
+    let (evaluations, y, expected) = steps_without_reads(&i);
+    assert_eq!(evaluations, 11);
+    assert!((y - expected).abs() <= 1e-15 * expected.abs(), "y = {y}, expected {expected}");
+    i.free();
+}

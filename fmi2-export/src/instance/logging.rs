@@ -72,6 +72,9 @@ pub const LAYER_CATEGORIES: [(&str, &str); 4] = [
     ),
 ];
 
+/// Position of `logCalls` in [`LAYER_CATEGORIES`], and so in every instance's categories.
+const CALLS: usize = 3;
+
 impl Logging {
     /// Categories of the layer and of `meta`. `logging_on` enables every category except
     /// `logCalls` (the `loggingOn` argument of `fmi2Instantiate`).
@@ -135,8 +138,11 @@ impl Logging {
     }
 
     /// Trace a call in `logCalls`, formatting the arguments only when the category is on.
+    ///
+    /// Every FMI call passes here, so the check is one indexed load, not a search by name:
+    /// the layer's categories come first, in the order of [`LAYER_CATEGORIES`].
     pub fn trace(&mut self, args: fmt::Arguments<'_>) {
-        if self.is_enabled(crate::LOG_CALLS) {
+        if self.enabled[CALLS] {
             let message = args.to_string();
             self.sink.log(Status::Ok, crate::LOG_CALLS, &message);
         }
@@ -234,6 +240,14 @@ pub(crate) mod tests {
         l.log(Status::Error, crate::LOG_ERROR, "e");
         l.log(Status::Fatal, crate::LOG_FATAL, "f");
         assert_eq!(r.messages(), ["e", "f"]);
+    }
+
+    #[test]
+    fn calls_index_names_log_calls() {
+        assert_eq!(LAYER_CATEGORIES[CALLS].0, crate::LOG_CALLS);
+        let mut l = Logging::new(&meta(), Box::new(NoLog), false);
+        l.set(true, &[crate::LOG_CALLS]).unwrap();
+        assert!(l.enabled[CALLS] && l.enabled.iter().filter(|e| **e).count() == 1);
     }
 
     #[test]

@@ -363,3 +363,26 @@ impl Inst {
 pub fn analytic_x(k: f64, u: f64, t_const: f64, t: f64) -> f64 {
     k * u * (1.0 - (-t / t_const).exp())
 }
+
+/// Ten steps of `h = 0.05` s from t = 0, each after setting a new `u` and without reading any
+/// output, then one read of `y`. Returns how often `outputs` ran during the ten steps and
+/// the final read, and `y` with its expected value from the exact discretization (K = 2,
+/// T = 0.5, d = 0.5 as declared, x(0) = 0).
+pub fn steps_without_reads(i: &Inst) -> (i32, f64, f64) {
+    let (k, t_const, d, h) = (2.0, 0.5, 0.5, 0.05);
+    i.initialize(Some(1.0), 0.0);
+    let (s, before) = i.integer(VR_N_OUTPUTS);
+    assert_eq!(s, OK);
+    let mut x = 0.0;
+    let mut u = 0.0;
+    for n in 0..10 {
+        u = 0.1 * f64::from(n + 1);
+        assert_eq!(i.set_real(&[VR_U], &[u]), OK);
+        assert_eq!(i.step(f64::from(n) * h, h), OK);
+        x = k * u + (x - k * u) * (-h / t_const).exp();
+    }
+    let y = i.y();
+    let (s, after) = i.integer(VR_N_OUTPUTS);
+    assert_eq!(s, OK);
+    (after - before, y, x + d * u)
+}
