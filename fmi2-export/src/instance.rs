@@ -431,6 +431,7 @@ impl<M: Model> Instance<M> {
     /// If the model fails or computes a Real output or local that is not finite, the values
     /// are restored to those before the call (so getters in the `Error` state that follows
     /// read finite values, never a half-computed store) and the call fails.
+    #[inline]
     fn refresh(&mut self) -> Result<(), Fail> {
         if !self.refresh_due() {
             return Ok(());
@@ -441,6 +442,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Whether the outputs in the store are stale for the current parameters and inputs.
+    #[inline]
     fn refresh_due(&self) -> bool {
         let in_init = self.state == FsmState::InitializationMode;
         (in_init || self.state == FsmState::StepComplete)
@@ -477,10 +479,22 @@ impl<M: Model> Instance<M> {
 
     /// `name = value` of every Real output or local that is not finite, or `None`.
     fn non_finite(&self) -> Option<String> {
-        let finite = |r: &u32| self.store.reals[*r as usize].is_finite();
-        if self.checked_finite.iter().all(finite) {
+        let reals = &self.store.reals;
+        let finite = |r: &u32| reals.get(*r as usize).is_none_or(|x| x.is_finite());
+        // x - x is 0 for a finite x and NaN otherwise: one sum, no branch per value.
+        let sum: f64 = self
+            .checked_finite
+            .iter()
+            .map(|&r| reals.get(r as usize).map_or(0.0, |x| x - x))
+            .sum();
+        if sum == 0.0 {
             return None;
         }
+        self.describe_non_finite(finite)
+    }
+
+    #[cold]
+    fn describe_non_finite(&self, finite: impl Fn(&u32) -> bool) -> Option<String> {
         let values: Vec<String> = self
             .checked_finite
             .iter()
@@ -497,21 +511,33 @@ impl<M: Model> Instance<M> {
         Some(values.join(", "))
     }
 
+    #[inline]
     fn variable(&self, base: BaseType, vr: u32) -> Result<&Variable, Fail> {
-        self.iface.lookup(VarRef { base, vr }).ok_or_else(|| {
-            Fail::Rejected(format!(
-                "value reference {vr} is not a {base:?} variable of {} ({base:?} value \
-                 references are 0..{})",
-                self.iface.meta.model_identifier,
-                self.iface.count(base)
-            ))
-        })
+        match self.iface.lookup(VarRef { base, vr }) {
+            Some(v) => Ok(v),
+            None => Err(self.unknown_vr(base, vr)),
+        }
+    }
+
+    #[cold]
+    fn unknown_vr(&self, base: BaseType, vr: u32) -> Fail {
+        Fail::Rejected(format!(
+            "value reference {vr} is not a {base:?} variable of {} ({base:?} value \
+             references are 0..{})",
+            self.iface.meta.model_identifier,
+            self.iface.count(base)
+        ))
     }
 
     /// Check that every value reference names a variable of `base`.
+    #[inline]
     fn check_vrs(&self, base: BaseType, vrs: &[u32]) -> Result<(), Fail> {
-        vrs.iter()
-            .try_for_each(|&vr| self.variable(base, vr).map(|_| ()))
+        for &vr in vrs {
+            if self.iface.position(VarRef { base, vr }).is_none() {
+                return Err(self.unknown_vr(base, vr));
+            }
+        }
+        Ok(())
     }
 
     /// Check that every variable may be set now, with `check` on its value; then note what

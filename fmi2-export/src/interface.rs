@@ -85,6 +85,7 @@ impl Interface {
     }
 
     /// The variable with this base type and value reference.
+    #[inline]
     pub fn lookup(&self, r: VarRef) -> Option<&Variable> {
         self.by_vr[slot(r.base)]
             .get(r.vr as usize)
@@ -93,6 +94,7 @@ impl Interface {
     }
 
     /// Position (0-based) of a variable in `ModelVariables`; the XML index is this + 1.
+    #[inline]
     pub fn position(&self, r: VarRef) -> Option<usize> {
         self.by_vr[slot(r.base)].get(r.vr as usize).copied().filter(|&i| i != usize::MAX)
     }

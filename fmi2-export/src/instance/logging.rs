@@ -141,6 +141,7 @@ impl Logging {
     ///
     /// Every FMI call passes here, so the check is one indexed load, not a search by name:
     /// the layer's categories come first, in the order of [`LAYER_CATEGORIES`].
+    #[inline]
     pub fn trace(&mut self, args: fmt::Arguments<'_>) {
         if self.enabled[CALLS] {
             let message = args.to_string();

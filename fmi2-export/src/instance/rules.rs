@@ -50,12 +50,23 @@ fn rule(state: FsmState) -> &'static str {
 }
 
 /// Whether `v` may be set in `state`; the error says which rule forbids it.
+#[inline]
 pub(crate) fn check_settable(v: &Variable, state: FsmState) -> Result<(), String> {
+    if settable(v, state) {
+        Ok(())
+    } else {
+        Err(not_settable(v, state))
+    }
+}
+
+/// The rule of [`check_settable`] (every `fmi2Set*` asks it for every value).
+#[inline]
+fn settable(v: &Variable, state: FsmState) -> bool {
     if v.variability == Variability::Constant {
-        return Err(format!("{} is a constant and can never be set", v.name));
+        return false;
     }
     let input = v.causality == Causality::Input;
-    let allowed = match state {
+    match state {
         FsmState::Instantiated => {
             input || matches!(v.initial, Some(Initial::Exact | Initial::Approx))
         }
@@ -64,20 +75,23 @@ pub(crate) fn check_settable(v: &Variable, state: FsmState) -> Result<(), String
             input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
         }
         _ => false,
-    };
-    if allowed {
-        Ok(())
-    } else {
-        Err(format!(
-            "{} (causality=\"{}\", variability=\"{}\", initial=\"{}\") cannot be set in state \
-             {state}: {}",
-            v.name,
-            causality_name(v.causality),
-            variability_name(v.variability),
-            initial_name(v.initial),
-            rule(state)
-        ))
     }
+}
+
+#[cold]
+fn not_settable(v: &Variable, state: FsmState) -> String {
+    if v.variability == Variability::Constant {
+        return format!("{} is a constant and can never be set", v.name);
+    }
+    format!(
+        "{} (causality=\"{}\", variability=\"{}\", initial=\"{}\") cannot be set in state \
+         {state}: {}",
+        v.name,
+        causality_name(v.causality),
+        variability_name(v.variability),
+        initial_name(v.initial),
+        rule(state)
+    )
 }
 
 fn range<T: std::fmt::Display>(min: Option<T>, max: Option<T>) -> String {
@@ -87,21 +101,31 @@ fn range<T: std::fmt::Display>(min: Option<T>, max: Option<T>) -> String {
 }
 
 /// Whether `x` is an acceptable value of the Real variable `v`: finite and within min/max.
+#[inline]
 pub(crate) fn check_real(v: &Variable, x: f64) -> Result<(), String> {
-    if !x.is_finite() {
-        return Err(format!("{} = {x} is not a finite number", v.name));
-    }
-    let VarKind::Real { min, max, .. } = v.kind else {
-        return Ok(());
+    let within = match v.kind {
+        VarKind::Real { min, max, .. } => {
+            !(min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m))
+        }
+        _ => true,
     };
-    if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-        return Err(format!(
-            "{} = {x} is outside its declared range {}",
-            v.name,
-            range(min, max)
-        ));
+    if x.is_finite() && within {
+        Ok(())
+    } else {
+        Err(bad_real(v, x))
     }
-    Ok(())
+}
+
+#[cold]
+fn bad_real(v: &Variable, x: f64) -> String {
+    if !x.is_finite() {
+        return format!("{} = {x} is not a finite number", v.name);
+    }
+    let (min, max) = match v.kind {
+        VarKind::Real { min, max, .. } => (min, max),
+        _ => (None, None),
+    };
+    format!("{} = {x} is outside its declared range {}", v.name, range(min, max))
 }
 
 /// Whether `x` is an acceptable value of the Integer variable `v`: within min/max.
