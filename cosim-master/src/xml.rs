@@ -68,11 +68,17 @@ pub fn parse(text: &str) -> Result<Element, String> {
     let mut stack: Vec<Element> = Vec::new();
     let mut root: Option<Element> = None;
     // `pos` is where the reader stood before the event, which may be before
-    // skipped whitespace: count lines up to the next '<'.
-    let line_at = |pos: usize| {
+    // skipped whitespace: count lines up to the next '<'. Positions only grow,
+    // so lines are counted from the last tag on (linear in the document, not
+    // quadratic: a third-party modelDescription.xml can have 10^5 variables).
+    let mut counted = (0usize, 1usize); // (byte offset, line number there)
+    let mut line_at = |pos: usize| {
         let pos = pos.min(text.len());
         let tag = text[pos..].find('<').map_or(pos, |i| pos + i);
-        text[..tag].matches('\n').count() + 1
+        let (from, line) = if tag >= counted.0 { counted } else { (0, 1) };
+        let line = line + count_newlines(&text.as_bytes()[from..tag]);
+        counted = (tag, line);
+        line
     };
     loop {
         let pos = usize::try_from(reader.buffer_position()).unwrap_or(usize::MAX);
@@ -112,6 +118,10 @@ pub fn parse(text: &str) -> Result<Element, String> {
     root.ok_or_else(|| "the document has no root element".to_string())
 }
 
+fn count_newlines(bytes: &[u8]) -> usize {
+    bytes.iter().filter(|&&b| b == b'\n').count()
+}
+
 fn element(start: &BytesStart<'_>, line: usize) -> Result<Element, String> {
     let name = String::from_utf8_lossy(start.name().as_ref()).into_owned();
     let mut attributes = Vec::new();
@@ -147,6 +157,35 @@ mod tests {
         assert_eq!(root.children.len(), 2);
         assert_eq!(root.child("Other").unwrap().line, 4);
         assert_eq!(root.descendants_named("Leaf")[0].attr("k"), Some("v"));
+    }
+
+    #[test]
+    fn every_element_gets_its_line_in_a_large_document() {
+        // 20,000 variables, one per line after a two-line head, some lines with two tags:
+        // line k + 3 holds variable k (counted independently with str::lines).
+        let mut doc = String::from("<?xml version=\"1.0\"?>\n<Root>\n");
+        for k in 0..20_000 {
+            if k % 7 == 0 {
+                doc.push_str(&format!("  <V i=\"{k}\"><W/></V>\n"));
+            } else {
+                doc.push_str(&format!("  <V i=\"{k}\"/>\n"));
+            }
+        }
+        doc.push_str("</Root>\n");
+        let root = parse(&doc).unwrap();
+        let lines: Vec<&str> = doc.lines().collect();
+        for v in &root.children {
+            let i = v.attr("i").unwrap();
+            assert!(lines[v.line - 1].contains(&format!("i=\"{i}\"")), "variable {i} at line {}", v.line);
+            for w in &v.children {
+                assert_eq!(w.line, v.line);
+            }
+        }
+        assert_eq!(root.children.len(), 20_000);
+        // An error after a long document still names its line.
+        let bad = format!("{}<V i=\"x\" i=\"y\"/>\n</Root>\n", &doc[..doc.len() - "</Root>\n".len()]);
+        let err = parse(&bad).unwrap_err();
+        assert!(err.starts_with("line 20003:"), "{err}");
     }
 
     #[test]
