@@ -23,6 +23,7 @@ pub mod guid;
 pub mod instance;
 pub mod interface;
 pub mod model;
+pub mod params;
 pub mod store;
 pub mod testing;
 pub mod variables;
