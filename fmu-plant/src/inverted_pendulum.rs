@@ -8,6 +8,7 @@
 //! ```
 
 use crate::ode::rk4;
+use fmi2_export::params::{check, invalid};
 use fmi2_export::{
     Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, Store,
@@ -27,13 +28,69 @@ pub struct PendulumParams {
 }
 
 impl Default for PendulumParams {
-    /// The book's values: g = 9.8, m_c = 1.0, m = 0.1, l = 0.5.
+    /// The book's values, [`PendulumParams::BOOK`].
     fn default() -> Self {
-        PendulumParams { g: 9.8, mc: 1.0, m: 0.1, l: 0.5 }
+        PendulumParams::BOOK
+    }
+}
+
+/// The descriptions of the parameters g, mc, m, l in one model's interface (the plant's, or a
+/// controller's model of the plant).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct PendulumTexts {
+    /// Description of `g`.
+    pub g: &'static str,
+    /// Description of `mc`.
+    pub mc: &'static str,
+    /// Description of `m`.
+    pub m: &'static str,
+    /// Description of `l`.
+    pub l: &'static str,
+}
+
+/// Handles to the parameters g, mc, m, l declared by [`PendulumParams::declare`].
+#[derive(Copy, Clone, Debug)]
+pub struct PendulumVars {
+    g: Real,
+    mc: Real,
+    m: Real,
+    l: Real,
+}
+
+impl PendulumVars {
+    /// The parameters in `s`, checked ([`PendulumParams::check`]).
+    pub fn read(&self, s: &Store) -> ModelResult<PendulumParams> {
+        let p = PendulumParams { g: s[self.g], mc: s[self.mc], m: s[self.m], l: s[self.l] };
+        p.check()?;
+        Ok(p)
     }
 }
 
 impl PendulumParams {
+    /// The book's values: g = 9.8, m_c = 1.0, m = 0.1, l = 0.5.
+    pub const BOOK: PendulumParams = PendulumParams { g: 9.8, mc: 1.0, m: 0.1, l: 0.5 };
+
+    /// The plant's descriptions of its parameters.
+    pub const PLANT_TEXTS: PendulumTexts = PendulumTexts {
+        g: "gravitational acceleration",
+        mc: "cart mass m_c",
+        m: "pole mass m",
+        l: "half length of the pole l",
+    };
+
+    /// Declare the Real parameters g (m/s2), mc (kg), m (kg), l (m), in this order, each with
+    /// min 0 and the book's value as start, described by `texts`. The plant and the
+    /// controllers that model it declare them with this one function.
+    pub fn declare(d: &mut Declarer, texts: &PendulumTexts) -> PendulumVars {
+        let p = PendulumParams::BOOK;
+        PendulumVars {
+            g: d.real("g").describe(texts.g).unit("m/s2").min(0.0).parameter(p.g),
+            mc: d.real("mc").describe(texts.mc).unit("kg").min(0.0).parameter(p.mc),
+            m: d.real("m").describe(texts.m).unit("kg").min(0.0).parameter(p.m),
+            l: d.real("l").describe(texts.l).unit("m").min(0.0).parameter(p.l),
+        }
+    }
+
     /// The drift f(x), rad/s², at angle `x1` (rad) and rate `x2` (rad/s).
     pub fn f(&self, x1: f64, x2: f64) -> f64 {
         let (s, c) = x1.sin_cos();
@@ -53,27 +110,12 @@ impl PendulumParams {
     /// Check the parameters describe a pendulum: finite, g > 0, l > 0, m ≥ 0, m_c ≥ 0,
     /// m_c + m > 0 (then S(x) ≥ l/3 > 0 for every angle).
     pub fn check(&self) -> ModelResult {
-        let bad = |name: &str, v: f64, reason: &str| {
-            Err(ModelError::InvalidParameter {
-                name: name.into(),
-                value: v.to_string(),
-                reason: reason.into(),
-            })
-        };
-        if !(self.g > 0.0 && self.g.is_finite()) {
-            return bad("g", self.g, "gravity must be finite and > 0 m/s2");
-        }
-        if !(self.l > 0.0 && self.l.is_finite()) {
-            return bad("l", self.l, "the pole half length must be finite and > 0 m");
-        }
-        if !(self.m >= 0.0 && self.m.is_finite()) {
-            return bad("m", self.m, "the pole mass must be finite and >= 0 kg");
-        }
-        if !(self.mc >= 0.0 && self.mc.is_finite()) {
-            return bad("mc", self.mc, "the cart mass must be finite and >= 0 kg");
-        }
+        check("g", self.g).what("gravity").unit("m/s2").positive()?;
+        check("l", self.l).what("the pole half length").unit("m").positive()?;
+        check("m", self.m).what("the pole mass").unit("kg").non_negative()?;
+        check("mc", self.mc).what("the cart mass").unit("kg").non_negative()?;
         if self.mc + self.m <= 0.0 {
-            return bad("mc", self.mc, "the total mass mc + m must be > 0 kg");
+            return Err(invalid("mc", self.mc, "the total mass mc + m must be > 0 kg"));
         }
         Ok(())
     }
@@ -119,10 +161,7 @@ impl Disturbance {
 /// Handles to the pendulum's variables.
 #[derive(Copy, Clone, Debug)]
 pub struct Vars {
-    g: Real,
-    mc: Real,
-    m: Real,
-    l: Real,
+    plant: PendulumVars,
     theta0: Real,
     dtheta0: Real,
     disturbance: Integer,
@@ -151,37 +190,28 @@ pub struct InvertedPendulum {
 impl InvertedPendulum {
     fn read_parameters(&mut self, s: &Store) -> ModelResult {
         let v = self.v;
-        let params = PendulumParams { g: s[v.g], mc: s[v.mc], m: s[v.m], l: s[v.l] };
-        params.check()?;
+        let params = v.plant.read(s)?;
         let disturbance = match s[v.disturbance] {
             0 => Disturbance::None,
             1 => {
                 let width = s[v.d_width];
-                if !(width > 0.0) {
-                    return Err(ModelError::InvalidParameter {
-                        name: "d_width".into(),
-                        value: width.to_string(),
-                        reason: "the Gaussian width must be > 0 s".into(),
-                    });
+                if width.is_nan() || width <= 0.0 {
+                    return Err(invalid("d_width", width, "the Gaussian width must be > 0 s"));
                 }
                 Disturbance::Gaussian { amplitude: s[v.d_amp], center: s[v.d_center], width }
             }
             2 => Disturbance::Sine { amplitude: s[v.d_sine_amp], omega: s[v.d_sine_omega] },
             other => {
-                return Err(ModelError::InvalidParameter {
-                    name: "disturbance".into(),
-                    value: other.to_string(),
-                    reason: "0 (none), 1 (Gaussian of 9.1) or 2 (sine of 9.5)".into(),
-                });
+                return Err(invalid(
+                    "disturbance",
+                    other,
+                    "0 (none), 1 (Gaussian of 9.1) or 2 (sine of 9.5)",
+                ));
             }
         };
         let n = s[v.substeps];
         if n < 1 {
-            return Err(ModelError::InvalidParameter {
-                name: "substeps".into(),
-                value: n.to_string(),
-                reason: "at least 1 RK4 substep per communication step".into(),
-            });
+            return Err(invalid("substeps", n, "at least 1 RK4 substep per communication step"));
         }
         self.params = params;
         self.disturbance = disturbance;
@@ -246,11 +276,7 @@ impl Model for InvertedPendulum {
     }
 
     fn declare(d: &mut Declarer) -> Vars {
-        let p = PendulumParams::default();
-        let g = d.real("g").describe("gravitational acceleration").unit("m/s2").min(0.0).parameter(p.g);
-        let mc = d.real("mc").describe("cart mass m_c").unit("kg").min(0.0).parameter(p.mc);
-        let m = d.real("m").describe("pole mass m").unit("kg").min(0.0).parameter(p.m);
-        let l = d.real("l").describe("half length of the pole l").unit("m").min(0.0).parameter(p.l);
+        let plant = PendulumParams::declare(d, &PendulumParams::PLANT_TEXTS);
         let theta0 = d
             .real("theta0")
             .describe("initial pole angle x1(0) (book: pi/60)")
@@ -311,10 +337,7 @@ impl Model for InvertedPendulum {
             .depends_on(&[d_ext.into()])
             .output();
         Vars {
-            g,
-            mc,
-            m,
-            l,
+            plant,
             theta0,
             dtheta0,
             disturbance,

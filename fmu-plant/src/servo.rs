@@ -7,6 +7,7 @@
 //! ```
 
 use crate::ode::rk4;
+use fmi2_export::params::{check, invalid};
 use fmi2_export::{
     Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, Store,
@@ -94,14 +95,6 @@ pub struct ServoPlant {
     substeps: u32,
 }
 
-fn invalid(name: &str, value: impl ToString, reason: &str) -> ModelError {
-    ModelError::InvalidParameter {
-        name: name.into(),
-        value: value.to_string(),
-        reason: reason.into(),
-    }
-}
-
 impl ServoPlant {
     fn read_parameters(&mut self, s: &Store) -> ModelResult {
         let v = self.v;
@@ -111,18 +104,12 @@ impl ServoPlant {
             ("E_amp", v.e_amp),
             ("E_center", v.e_center),
         ] {
-            if !s[r].is_finite() {
-                return Err(invalid(name, s[r], "must be finite"));
-            }
+            check(name, s[r]).finite()?;
         }
-        let width = s[v.e_width];
-        if !(width > 0.0 && width.is_finite()) {
-            return Err(invalid(
-                "E_width",
-                width,
-                "the Gaussian width must be finite and > 0 s",
-            ));
-        }
+        let width = check("E_width", s[v.e_width])
+            .what("the Gaussian width")
+            .unit("s")
+            .positive()?;
         let n = s[v.substeps];
         if n < 1 {
             return Err(invalid(

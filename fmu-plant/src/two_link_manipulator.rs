@@ -20,6 +20,7 @@
 //! `fmu_controller::friction_compensation`).
 
 use crate::ode::rk4;
+use fmi2_export::params::{check, invalid};
 use fmi2_export::{
     Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, Store,
@@ -55,13 +56,12 @@ impl Convention {
         match value {
             0 => Ok(Convention::BookCode),
             1 => Ok(Convention::Physical),
-            other => Err(ModelError::InvalidParameter {
-                name: name.into(),
-                value: other.to_string(),
-                reason: "0 (book code: C21 = C12*q1, G with cos q2 and no g) or \
-                         1 (physical: C12 = m2 r1 r2 sin q2, C21 = C12*dq1, G with g cos q1)"
-                    .into(),
-            }),
+            other => Err(invalid(
+                name,
+                other,
+                "0 (book code: C21 = C12*q1, G with cos q2 and no g) or \
+                 1 (physical: C12 = m2 r1 r2 sin q2, C21 = C12*dq1, G with g cos q1)",
+            )),
         }
     }
 }
@@ -94,6 +94,49 @@ impl Default for ManipulatorParams {
             g: 9.8,
             convention: Convention::BookCode,
         }
+    }
+}
+
+/// The descriptions of the parameters r1, r2, m1, m2, g in one model's interface (the plant's,
+/// or a controller's model of the plant).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct ManipulatorTexts {
+    /// Description of `r1`.
+    pub r1: &'static str,
+    /// Description of `r2`.
+    pub r2: &'static str,
+    /// Description of `m1`.
+    pub m1: &'static str,
+    /// Description of `m2`.
+    pub m2: &'static str,
+    /// Description of `g`.
+    pub g: &'static str,
+}
+
+/// Handles to the parameters r1, r2, m1, m2, g declared by [`ManipulatorParams::declare`].
+#[derive(Copy, Clone, Debug)]
+pub struct ManipulatorVars {
+    r1: Real,
+    r2: Real,
+    m1: Real,
+    m2: Real,
+    g: Real,
+}
+
+impl ManipulatorVars {
+    /// The parameters in `s`, with the convention of the Integer parameter `physical` (declared
+    /// by the model itself), checked: the convention first, then [`ManipulatorParams::check`].
+    pub fn read(&self, s: &Store, physical: Integer) -> ModelResult<ManipulatorParams> {
+        let p = ManipulatorParams {
+            r1: s[self.r1],
+            r2: s[self.r2],
+            m1: s[self.m1],
+            m2: s[self.m2],
+            g: s[self.g],
+            convention: Convention::from_parameter("physical", s[physical])?,
+        };
+        p.check()?;
+        Ok(p)
     }
 }
 
@@ -137,6 +180,37 @@ pub struct SingularMassMatrix {
 }
 
 impl ManipulatorParams {
+    /// The plant's descriptions of its parameters.
+    pub const PLANT_TEXTS: ManipulatorTexts = ManipulatorTexts {
+        r1: "length of link 1, r1",
+        r2: "length of link 2, r2",
+        m1: "mass of link 1, m1",
+        m2: "mass of link 2, m2",
+        g: "gravitational acceleration (used only when physical = 1)",
+    };
+
+    /// Declare the Real parameters r1 (m), r2 (m), m1 (kg), m2 (kg), g (m/s2), in this order,
+    /// each with min 0 and the book's value as start, described by `texts`. The plant and the
+    /// controller that models it declare them with this one function; each declares its own
+    /// `physical` switch.
+    pub fn declare(d: &mut Declarer, texts: &ManipulatorTexts) -> ManipulatorVars {
+        let p = ManipulatorParams::default();
+        let mut param = |name: &str, text: &str, unit: &'static str, start: f64| {
+            d.real(name)
+                .describe(text)
+                .unit(unit)
+                .min(0.0)
+                .parameter(start)
+        };
+        ManipulatorVars {
+            r1: param("r1", texts.r1, "m", p.r1),
+            r2: param("r2", texts.r2, "m", p.r2),
+            m1: param("m1", texts.m1, "kg", p.m1),
+            m2: param("m2", texts.m2, "kg", p.m2),
+            g: param("g", texts.g, "m/s2", p.g),
+        }
+    }
+
     /// The mass matrix H(q), kg·m², which depends on the elbow angle `q2` (rad) only.
     pub fn mass_matrix(&self, q2: f64) -> Matrix2<f64> {
         let (m1, m2, r1, r2) = (self.m1, self.m2, self.r1, self.r2);
@@ -207,43 +281,26 @@ impl ManipulatorParams {
     /// Check the parameters: finite, lengths and masses > 0 (then det H = m2 r1² r2² (m1 +
     /// m2 sin² q2) ≥ m1 m2 r1² r2² > 0 at every configuration), g finite and ≥ 0.
     pub fn check(&self) -> ModelResult {
-        for (name, v, what) in [
-            (
-                "r1",
-                self.r1,
-                "the length of link 1 must be finite and > 0 m",
-            ),
-            (
-                "r2",
-                self.r2,
-                "the length of link 2 must be finite and > 0 m",
-            ),
-            (
-                "m1",
-                self.m1,
-                "the mass of link 1 must be finite and > 0 kg",
-            ),
-            (
-                "m2",
-                self.m2,
-                "the mass of link 2 must be finite and > 0 kg",
-            ),
-        ] {
-            if !(v > 0.0 && v.is_finite()) {
-                return Err(ModelError::InvalidParameter {
-                    name: name.into(),
-                    value: v.to_string(),
-                    reason: what.into(),
-                });
-            }
-        }
-        if !(self.g >= 0.0 && self.g.is_finite()) {
-            return Err(ModelError::InvalidParameter {
-                name: "g".into(),
-                value: self.g.to_string(),
-                reason: "gravity must be finite and >= 0 m/s2".into(),
-            });
-        }
+        check("r1", self.r1)
+            .what("the length of link 1")
+            .unit("m")
+            .positive()?;
+        check("r2", self.r2)
+            .what("the length of link 2")
+            .unit("m")
+            .positive()?;
+        check("m1", self.m1)
+            .what("the mass of link 1")
+            .unit("kg")
+            .positive()?;
+        check("m2", self.m2)
+            .what("the mass of link 2")
+            .unit("kg")
+            .positive()?;
+        check("g", self.g)
+            .what("gravity")
+            .unit("m/s2")
+            .non_negative()?;
         Ok(())
     }
 }
@@ -251,11 +308,7 @@ impl ManipulatorParams {
 /// Handles to the manipulator's variables.
 #[derive(Copy, Clone, Debug)]
 pub struct Vars {
-    r1: Real,
-    r2: Real,
-    m1: Real,
-    m2: Real,
-    g: Real,
+    model: ManipulatorVars,
     physical: Integer,
     kv1: Real,
     kc1: Real,
@@ -288,15 +341,7 @@ pub struct TwoLinkManipulator {
 impl TwoLinkManipulator {
     fn read_parameters(&mut self, s: &Store) -> ModelResult {
         let v = self.v;
-        let params = ManipulatorParams {
-            r1: s[v.r1],
-            r2: s[v.r2],
-            m1: s[v.m1],
-            m2: s[v.m2],
-            g: s[v.g],
-            convention: Convention::from_parameter("physical", s[v.physical])?,
-        };
-        params.check()?;
+        let params = v.model.read(s, v.physical)?;
         let friction = Friction {
             viscous: [s[v.kv1], s[v.kv2]],
             coulomb: [s[v.kc1], s[v.kc2]],
@@ -307,21 +352,15 @@ impl TwoLinkManipulator {
             ("kc1", s[v.kc1]),
             ("kc2", s[v.kc2]),
         ] {
-            if !x.is_finite() {
-                return Err(ModelError::InvalidParameter {
-                    name: name.into(),
-                    value: x.to_string(),
-                    reason: "friction coefficients must be finite".into(),
-                });
-            }
+            check(name, x).what("friction coefficients").finite()?;
         }
         let n = s[v.substeps];
         if n < 1 {
-            return Err(ModelError::InvalidParameter {
-                name: "substeps".into(),
-                value: n.to_string(),
-                reason: "at least 1 RK4 substep per communication step".into(),
-            });
+            return Err(invalid(
+                "substeps",
+                n,
+                "at least 1 RK4 substep per communication step",
+            ));
         }
         self.params = params;
         self.friction = friction;
@@ -406,38 +445,8 @@ impl Model for TwoLinkManipulator {
     }
 
     fn declare(d: &mut Declarer) -> Vars {
-        let p = ManipulatorParams::default();
         let fr = Friction::default();
-        let r1 = d
-            .real("r1")
-            .describe("length of link 1, r1")
-            .unit("m")
-            .min(0.0)
-            .parameter(p.r1);
-        let r2 = d
-            .real("r2")
-            .describe("length of link 2, r2")
-            .unit("m")
-            .min(0.0)
-            .parameter(p.r2);
-        let m1 = d
-            .real("m1")
-            .describe("mass of link 1, m1")
-            .unit("kg")
-            .min(0.0)
-            .parameter(p.m1);
-        let m2 = d
-            .real("m2")
-            .describe("mass of link 2, m2")
-            .unit("kg")
-            .min(0.0)
-            .parameter(p.m2);
-        let g = d
-            .real("g")
-            .describe("gravitational acceleration (used only when physical = 1)")
-            .unit("m/s2")
-            .min(0.0)
-            .parameter(p.g);
+        let model = ManipulatorParams::declare(d, &ManipulatorParams::PLANT_TEXTS);
         let physical = d
             .integer("physical")
             .describe("0: book code (C21 = C12*q1, G with cos q2 and no g); 1: physical C and G")
@@ -541,11 +550,7 @@ impl Model for TwoLinkManipulator {
             .initial_depends_on(&[dq20.into(), kv2.into(), kc2.into()])
             .output();
         Vars {
-            r1,
-            r2,
-            m1,
-            m2,
-            g,
+            model,
             physical,
             kv1,
             kc1,
