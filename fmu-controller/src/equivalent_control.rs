@@ -10,11 +10,12 @@
 
 use crate::rule_base::RuleBase;
 use crate::sign::sgn;
+use fmi2_export::params::{check, invalid};
 use fmi2_export::{
     Context, DefaultExperiment, Declarer, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, Resource, Store, Str,
 };
-use fmu_plant::inverted_pendulum::PendulumParams;
+use fmu_plant::inverted_pendulum::{PendulumParams, PendulumTexts, PendulumVars};
 
 /// The 9.1 rule base `fsmc` (SPEC 1.4), as MATLAB's `writefis` writes it.
 pub const FSMC_FIS: &str = include_str!("../resources/fsmc.fis");
@@ -32,10 +33,7 @@ pub struct Vars {
     mode: Integer,
     ref_amp: Real,
     ref_omega: Real,
-    g: Real,
-    mc: Real,
-    m: Real,
-    l: Real,
+    plant: PendulumVars,
     fis_file: Str,
     theta: Real,
     dtheta: Real,
@@ -58,6 +56,14 @@ pub struct FuzzyEquivalentSMC {
 const MODE_CONVENTIONAL: i32 = 1;
 const MODE_FUZZY: i32 = 2;
 
+/// The descriptions of the nominal plant model's parameters.
+const NOMINAL: PendulumTexts = PendulumTexts {
+    g: "nominal gravity of the plant model",
+    mc: "nominal cart mass",
+    m: "nominal pole mass",
+    l: "nominal pole half length",
+};
+
 const SUMMARY: &str = "Fuzzy sliding-mode controller based on equivalent control, for the \
 single inverted pendulum (Liu, Ch. 9, section 9.1). The equivalent control cancels the \
 pendulum's nominal dynamics; the switching term is scaled by Mu, which a one-input Mamdani \
@@ -72,26 +78,13 @@ du/dt block, SPEC conventions).";
 impl FuzzyEquivalentSMC {
     fn read_parameters(&mut self, s: &Store, ctx: &mut dyn Context) -> ModelResult {
         let v = self.v;
-        let plant = PendulumParams { g: s[v.g], mc: s[v.mc], m: s[v.m], l: s[v.l] };
-        plant.check()?;
+        let plant = v.plant.read(s)?;
         match s[v.mode] {
             MODE_CONVENTIONAL | MODE_FUZZY => {}
-            other => {
-                return Err(ModelError::InvalidParameter {
-                    name: "mode".into(),
-                    value: other.to_string(),
-                    reason: "1 (conventional, Mu = 1) or 2 (fuzzy Mu)".into(),
-                });
-            }
+            other => return Err(invalid("mode", other, "1 (conventional, Mu = 1) or 2 (fuzzy Mu)")),
         }
         for (name, r) in [("c", v.c), ("D", v.d_bound), ("eta", v.eta)] {
-            if !(s[r] >= 0.0 && s[r].is_finite()) {
-                return Err(ModelError::InvalidParameter {
-                    name: name.into(),
-                    value: s[r].to_string(),
-                    reason: "must be finite and >= 0".into(),
-                });
-            }
+            check(name, s[r]).non_negative()?;
         }
         self.plant = plant;
         let wanted = &s[v.fis_file];
@@ -158,7 +151,6 @@ impl Model for FuzzyEquivalentSMC {
     }
 
     fn declare(d: &mut Declarer) -> Vars {
-        let p = PendulumParams::default();
         let c = d.real("c").describe("sliding surface slope c (book: 25)").unit("1/s").min(0.0).parameter(25.0);
         let d_bound = d
             .real("D")
@@ -181,10 +173,7 @@ impl Model for FuzzyEquivalentSMC {
         let ref_amp = d.real("ref_amp").describe("reference amplitude (book: 1)").unit("rad").parameter(1.0);
         let ref_omega =
             d.real("ref_omega").describe("reference angular frequency (book: 1)").unit("rad/s").parameter(1.0);
-        let g = d.real("g").describe("nominal gravity of the plant model").unit("m/s2").min(0.0).parameter(p.g);
-        let mc = d.real("mc").describe("nominal cart mass").unit("kg").min(0.0).parameter(p.mc);
-        let m = d.real("m").describe("nominal pole mass").unit("kg").min(0.0).parameter(p.m);
-        let l = d.real("l").describe("nominal pole half length").unit("m").min(0.0).parameter(p.l);
+        let plant = PendulumParams::declare(d, &NOMINAL);
         let fis_file = d
             .string("fis_file")
             .describe("rule base file; empty: the bundled resources/fsmc.fis")
@@ -204,10 +193,7 @@ impl Model for FuzzyEquivalentSMC {
             mode,
             ref_amp,
             ref_omega,
-            g,
-            mc,
-            m,
-            l,
+            plant,
             fis_file,
             theta,
             dtheta,

@@ -36,6 +36,7 @@
 //! replacement that changes the interface changes the GUID, and `fmi2Instantiate` refuses it
 //! (the `modelDescription.xml` no longer describes the FMU): regenerate with `fis2fmu`.
 
+use fmi2_export::params::invalid;
 use fmi2_export::{
     Boolean, Context, Declarer, DefaultExperiment, Documentation, Integer, InterfaceSource,
     LogLevel, Model, ModelError, ModelMeta, ModelResult, Real, Store, Text, VarRef,
@@ -673,20 +674,16 @@ impl Model for FisController {
         let l = &*self.layout;
         for (i, g) in l.input_gains.iter().enumerate() {
             if let Some(g) = g.filter(|&g| !s[g].is_finite()) {
-                return Err(ModelError::InvalidParameter {
-                    name: format!("gain of input {}", l.fis.inputs[i].name),
-                    value: s[g].to_string(),
-                    reason: "must be a finite number".into(),
-                });
+                return Err(invalid(
+                    &format!("gain of input {}", l.fis.inputs[i].name),
+                    s[g],
+                    "must be a finite number",
+                ));
             }
         }
         for g in l.output_gains.iter().flatten() {
             if !s[*g].is_finite() {
-                return Err(ModelError::InvalidParameter {
-                    name: "output gain".into(),
-                    value: s[*g].to_string(),
-                    reason: "must be a finite number".into(),
-                });
+                return Err(invalid("output gain", s[*g], "must be a finite number"));
             }
         }
         if let Some(sm) = l.sampling {

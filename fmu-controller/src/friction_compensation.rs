@@ -14,12 +14,13 @@
 //! with the same `physical` switch, so that the controller's model matches the plant's.
 
 use crate::sign::sgn;
+use fmi2_export::params::{check, invalid};
 use fmi2_export::{
     Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, RealArray, Store,
 };
 use fmu_plant::ode::rk4;
-use fmu_plant::two_link_manipulator::{Convention, ManipulatorParams};
+use fmu_plant::two_link_manipulator::{ManipulatorParams, ManipulatorTexts, ManipulatorVars};
 use fuzzy_logic::approximator::{BasisFunctions, adaptive_rate, book_gaussian_sets_9_3};
 use nalgebra::Vector2;
 
@@ -84,6 +85,15 @@ fn sliding(lambda: f64, q: f64, dq: f64, qd: f64, dqd: f64) -> f64 {
     (dq - dqd) + lambda * (q - qd)
 }
 
+/// The descriptions of the controller's manipulator model's parameters.
+const MODEL_TEXTS: ManipulatorTexts = ManipulatorTexts {
+    r1: "length of link 1 in the controller's model",
+    r2: "length of link 2 in the controller's model",
+    m1: "mass of link 1 in the controller's model",
+    m2: "mass of link 2 in the controller's model",
+    g: "gravity in the controller's model (physical = 1 only)",
+};
+
 /// Handles to the controller's variables.
 #[derive(Copy, Clone, Debug)]
 pub struct Vars {
@@ -100,11 +110,7 @@ pub struct Vars {
     theta0: Real,
     mode: Integer,
     physical: Integer,
-    r1: Real,
-    r2: Real,
-    m1: Real,
-    m2: Real,
-    g: Real,
+    model: ManipulatorVars,
     q1: Real,
     dq1: Real,
     q2: Real,
@@ -136,25 +142,12 @@ pub struct FuzzyFrictionCompensation {
 impl FuzzyFrictionCompensation {
     fn read_parameters(&mut self, s: &Store) -> ModelResult {
         let v = self.v;
-        let model = ManipulatorParams {
-            r1: s[v.r1],
-            r2: s[v.r2],
-            m1: s[v.m1],
-            m2: s[v.m2],
-            g: s[v.g],
-            convention: Convention::from_parameter("physical", s[v.physical])?,
-        };
-        model.check()?;
+        let model = v.model.read(s, v.physical)?;
         let gains = Gains {
             lambda: [s[v.lambda1], s[v.lambda2]],
             kd: [s[v.kd1], s[v.kd2]],
             w: [s[v.w1], s[v.w2]],
             gamma: [s[v.gamma1], s[v.gamma2]],
-        };
-        let bad = |name: &str, x: f64, reason: &str| ModelError::InvalidParameter {
-            name: name.into(),
-            value: x.to_string(),
-            reason: reason.into(),
         };
         for (name, x) in [
             ("lambda1", gains.lambda[0]),
@@ -164,48 +157,33 @@ impl FuzzyFrictionCompensation {
             ("w1", gains.w[0]),
             ("w2", gains.w[1]),
         ] {
-            if !(x >= 0.0 && x.is_finite()) {
-                return Err(bad(name, x, "gains must be finite and >= 0"));
-            }
+            check(name, x).what("gains").non_negative()?;
         }
         for (name, x) in [("gamma1", gains.gamma[0]), ("gamma2", gains.gamma[1])] {
-            if !(x > 0.0 && x.is_finite()) {
-                return Err(bad(
-                    name,
-                    x,
-                    "Gamma must be finite and > 0 (the adaptation rate is 1/Gamma)",
-                ));
-            }
+            check(name, x)
+                .what("Gamma")
+                .note("the adaptation rate is 1/Gamma")
+                .positive()?;
         }
         let reference = SineReference {
-            amplitude: s[v.amplitude],
-            omega: s[v.omega],
+            amplitude: check("amplitude", s[v.amplitude])
+                .what("the reference")
+                .finite()?,
+            omega: check("omega", s[v.omega]).what("the reference").finite()?,
         };
-        if !(reference.amplitude.is_finite() && reference.omega.is_finite()) {
-            return Err(bad(
-                "amplitude",
-                reference.amplitude,
-                "the reference must be finite",
-            ));
-        }
-        if !s[v.theta0].is_finite() {
-            return Err(bad(
-                "theta0",
-                s[v.theta0],
-                "the initial parameters must be finite",
-            ));
-        }
+        check("theta0", s[v.theta0])
+            .what("the initial parameters")
+            .finite()?;
         let mode = match s[v.mode] {
             1 => Mode::Uncompensated,
             2 => Mode::Fuzzy,
             other => {
-                return Err(ModelError::InvalidParameter {
-                    name: "mode".into(),
-                    value: other.to_string(),
-                    reason: "1 (labelled baseline: no friction compensation, F_hat = 0) or \
-                             2 (the book's adaptive fuzzy compensation)"
-                        .into(),
-                });
+                return Err(invalid(
+                    "mode",
+                    other,
+                    "1 (labelled baseline: no friction compensation, F_hat = 0) or \
+                     2 (the book's adaptive fuzzy compensation)",
+                ));
             }
         };
         self.model = model;
@@ -315,7 +293,6 @@ impl Model for FuzzyFrictionCompensation {
 
     fn declare(d: &mut Declarer) -> Vars {
         let gains = Gains::default();
-        let p = ManipulatorParams::default();
         let amplitude = d
             .real("amplitude")
             .describe("reference amplitude A of q_d = A sin(w t) (book: 0.3)")
@@ -389,36 +366,7 @@ impl Model for FuzzyFrictionCompensation {
             .min(0)
             .max(1)
             .parameter(0);
-        let r1 = d
-            .real("r1")
-            .describe("length of link 1 in the controller's model")
-            .unit("m")
-            .min(0.0)
-            .parameter(p.r1);
-        let r2 = d
-            .real("r2")
-            .describe("length of link 2 in the controller's model")
-            .unit("m")
-            .min(0.0)
-            .parameter(p.r2);
-        let m1 = d
-            .real("m1")
-            .describe("mass of link 1 in the controller's model")
-            .unit("kg")
-            .min(0.0)
-            .parameter(p.m1);
-        let m2 = d
-            .real("m2")
-            .describe("mass of link 2 in the controller's model")
-            .unit("kg")
-            .min(0.0)
-            .parameter(p.m2);
-        let g = d
-            .real("g")
-            .describe("gravity in the controller's model (physical = 1 only)")
-            .unit("m/s2")
-            .min(0.0)
-            .parameter(p.g);
+        let model = ManipulatorParams::declare(d, &MODEL_TEXTS);
         let q1 = d
             .real("q1")
             .describe("measured angle of joint 1")
@@ -518,11 +466,7 @@ impl Model for FuzzyFrictionCompensation {
             theta0,
             mode,
             physical,
-            r1,
-            r2,
-            m1,
-            m2,
-            g,
+            model,
             q1,
             dq1,
             q2,
@@ -728,6 +672,18 @@ mod tests {
         assert_eq!(r.real("F1_hat"), 0.0);
         r.step(0.01).unwrap();
         assert_eq!(r.real("theta1[3]"), 0.1);
+    }
+
+    /// A non-finite omega was reported as "parameter amplitude = 0.3" (the check covered both
+    /// but named the amplitude); each is named with its own value now.
+    #[test]
+    fn a_non_finite_omega_is_named_in_the_message() {
+        let mut r = Runner::<FuzzyFrictionCompensation>::new(None).unwrap();
+        r.set_real("omega", f64::NAN);
+        assert_eq!(
+            r.initialize(0.0).unwrap_err().to_string(),
+            "parameter omega = NaN: the reference must be finite"
+        );
     }
 
     #[test]

@@ -11,11 +11,12 @@
 //! g_hat = g(x1 = e), the book's code's reuse of the name x1 (SPEC 3.4), unless `ghat_mode = 2`.
 
 use crate::sign::sgn;
+use fmi2_export::params::{check, invalid};
 use fmi2_export::{
     Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, RealArray, Store,
 };
-use fmu_plant::inverted_pendulum::PendulumParams;
+use fmu_plant::inverted_pendulum::{PendulumParams, PendulumTexts, PendulumVars};
 use fmu_plant::ode::rk4;
 use fuzzy_logic::approximator::{BasisFunctions, adaptive_rate, book_gaussian_sets_9_3};
 
@@ -50,10 +51,7 @@ pub struct Vars {
     eta_switch_time: Real,
     ref_amp: Real,
     ref_omega: Real,
-    g: Real,
-    mc: Real,
-    m: Real,
-    l: Real,
+    plant: PendulumVars,
     mode: Integer,
     ghat_mode: Integer,
     theta: Real,
@@ -90,12 +88,7 @@ impl Params {
         eta_switch_time: 1.0,
         ref_amp: 0.1,
         ref_omega: 1.0,
-        plant: PendulumParams {
-            g: 9.8,
-            mc: 1.0,
-            m: 0.1,
-            l: 0.5,
-        },
+        plant: PendulumParams::BOOK,
         mode: MODE_FUZZY,
         ghat_mode: GHAT_AT_ERROR,
     };
@@ -135,31 +128,21 @@ struct Law {
     u: f64,
 }
 
-fn invalid(name: &str, value: impl ToString, reason: &str) -> ModelError {
-    ModelError::InvalidParameter {
-        name: name.into(),
-        value: value.to_string(),
-        reason: reason.into(),
-    }
-}
+/// The descriptions of the pendulum model's parameters.
+const MODEL_TEXTS: PendulumTexts = PendulumTexts {
+    g: "gravity of the pendulum model for g_hat",
+    mc: "cart mass of the pendulum model",
+    m: "pole mass of the pendulum model",
+    l: "pole half length of the pendulum model",
+};
 
 impl FuzzyApproxSMC {
     fn read_parameters(&self, s: &Store) -> ModelResult<Params> {
         let v = self.v;
-        let plant = PendulumParams {
-            g: s[v.g],
-            mc: s[v.mc],
-            m: s[v.m],
-            l: s[v.l],
-        };
-        plant.check()?;
-        if !(s[v.gamma] > 0.0 && s[v.gamma].is_finite()) {
-            return Err(invalid(
-                "gamma",
-                s[v.gamma],
-                "the adaptation constant must be finite and > 0",
-            ));
-        }
+        let plant = v.plant.read(s)?;
+        check("gamma", s[v.gamma])
+            .what("the adaptation constant")
+            .positive()?;
         for (name, r) in [
             ("n", v.n),
             ("eta_initial", v.eta_initial),
@@ -168,9 +151,7 @@ impl FuzzyApproxSMC {
             ("ref_amp", v.ref_amp),
             ("ref_omega", v.ref_omega),
         ] {
-            if !s[r].is_finite() {
-                return Err(invalid(name, s[r], "must be finite"));
-            }
+            check(name, s[r]).finite()?;
         }
         let mode = s[v.mode];
         if mode != MODE_FUZZY && mode != MODE_TRUE_MODEL {
@@ -353,31 +334,7 @@ impl Model for FuzzyApproxSMC {
             .describe("reference angular frequency (book: 1)")
             .unit("rad/s")
             .parameter(b.ref_omega);
-        let p = b.plant;
-        let g = d
-            .real("g")
-            .describe("gravity of the pendulum model for g_hat")
-            .unit("m/s2")
-            .min(0.0)
-            .parameter(p.g);
-        let mc = d
-            .real("mc")
-            .describe("cart mass of the pendulum model")
-            .unit("kg")
-            .min(0.0)
-            .parameter(p.mc);
-        let m = d
-            .real("m")
-            .describe("pole mass of the pendulum model")
-            .unit("kg")
-            .min(0.0)
-            .parameter(p.m);
-        let l = d
-            .real("l")
-            .describe("pole half length of the pendulum model")
-            .unit("m")
-            .min(0.0)
-            .parameter(p.l);
+        let plant = PendulumParams::declare(d, &MODEL_TEXTS);
         let mode = d
             .integer("mode")
             .describe("1 fuzzy approximation of f (book), 2 true f and g (extra baseline, not in the book)")
@@ -444,10 +401,7 @@ impl Model for FuzzyApproxSMC {
             eta_switch_time,
             ref_amp,
             ref_omega,
-            g,
-            mc,
-            m,
-            l,
+            plant,
             mode,
             ghat_mode,
             theta,

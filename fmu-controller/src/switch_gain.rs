@@ -11,6 +11,7 @@
 
 use crate::rule_base::RuleBase;
 use crate::sign::sgn;
+use fmi2_export::params::{check, invalid};
 use fmi2_export::{
     Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError, ModelMeta,
     ModelResult, Real, Resource, Store, Str,
@@ -103,14 +104,6 @@ pub struct FuzzySwitchGainSMC {
     rules: Option<RuleBase>,
 }
 
-fn invalid(name: &str, value: impl ToString, reason: &str) -> ModelError {
-    ModelError::InvalidParameter {
-        name: name.into(),
-        value: value.to_string(),
-        reason: reason.into(),
-    }
-}
-
 impl FuzzySwitchGainSMC {
     fn read_parameters(&self, s: &Store) -> ModelResult<Params> {
         let v = self.v;
@@ -128,22 +121,12 @@ impl FuzzySwitchGainSMC {
             ("ref_amp", v.ref_amp),
             ("ref_omega", v.ref_omega),
         ] {
-            if !s[r].is_finite() {
-                return Err(invalid(name, s[r], "must be finite"));
-            }
+            check(name, s[r]).finite()?;
         }
         for (name, r) in [("D", v.d_bound), ("eta", v.eta), ("G", v.gain)] {
-            if !(s[r] >= 0.0 && s[r].is_finite()) {
-                return Err(invalid(name, s[r], "must be finite and >= 0"));
-            }
+            check(name, s[r]).non_negative()?;
         }
-        if !(s[v.b] != 0.0 && s[v.b].is_finite()) {
-            return Err(invalid(
-                "b",
-                s[v.b],
-                "the input gain must be finite and non-zero",
-            ));
-        }
+        check("b", s[v.b]).what("the input gain").non_zero()?;
         Ok(Params {
             c: s[v.c],
             a: s[v.a],

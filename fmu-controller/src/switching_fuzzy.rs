@@ -13,11 +13,12 @@
 //! `fuzzy_logic::approximator::switching_sets_9_5`.
 
 use crate::sign::sgn;
+use fmi2_export::params::{check, invalid};
 use fmi2_export::{
     Boolean, Context, Declarer, DefaultExperiment, Documentation, Integer, Model, ModelError,
     ModelMeta, ModelResult, Real, RealArray, Store,
 };
-use fmu_plant::inverted_pendulum::PendulumParams;
+use fmu_plant::inverted_pendulum::{PendulumParams, PendulumTexts, PendulumVars};
 use fmu_plant::ode::rk4;
 use fuzzy_logic::approximator::{BasisFunctions, adaptive_rate, switching_sets_9_5};
 
@@ -75,6 +76,14 @@ fn sliding(k1: f64, x1: f64, x2: f64, xd: f64, dxd: f64) -> f64 {
     -(k1 * (xd - x1) + (dxd - x2))
 }
 
+/// The descriptions of the controller's pendulum model's parameters.
+const MODEL_TEXTS: PendulumTexts = PendulumTexts {
+    g: "gravity in the controller's model",
+    mc: "cart mass in the controller's model",
+    m: "pole mass in the controller's model",
+    l: "pole half length in the controller's model",
+};
+
 /// Handles to the controller's variables.
 #[derive(Copy, Clone, Debug)]
 pub struct Vars {
@@ -86,10 +95,7 @@ pub struct Vars {
     theta_h0: Real,
     fixed_p: Boolean,
     mode: Integer,
-    g: Real,
-    mc: Real,
-    m: Real,
-    l: Real,
+    plant: PendulumVars,
     theta: Real,
     dtheta: Real,
     u: Real,
@@ -115,52 +121,36 @@ pub struct SwitchingFuzzySMC {
 impl SwitchingFuzzySMC {
     fn read_parameters(&mut self, s: &Store) -> ModelResult {
         let v = self.v;
-        let plant = PendulumParams {
-            g: s[v.g],
-            mc: s[v.mc],
-            m: s[v.m],
-            l: s[v.l],
-        };
-        plant.check()?;
+        let plant = v.plant.read(s)?;
         let gains = Gains {
             k1: s[v.k1],
             gamma: s[v.gamma],
             xite: s[v.xite],
-        };
-        let bad = |name: &str, x: f64, reason: &str| ModelError::InvalidParameter {
-            name: name.into(),
-            value: x.to_string(),
-            reason: reason.into(),
         };
         for (name, x) in [
             ("k1", gains.k1),
             ("gamma", gains.gamma),
             ("xite", gains.xite),
         ] {
-            if !(x >= 0.0 && x.is_finite()) {
-                return Err(bad(name, x, "must be finite and >= 0"));
-            }
+            check(name, x).non_negative()?;
         }
         for (name, x) in [
             ("amplitude", s[v.amplitude]),
             ("omega", s[v.omega]),
             ("theta_h0", s[v.theta_h0]),
         ] {
-            if !x.is_finite() {
-                return Err(bad(name, x, "must be finite"));
-            }
+            check(name, x).finite()?;
         }
         let mode = match s[v.mode] {
             1 => Mode::Sign,
             2 => Mode::Fuzzy,
             other => {
-                return Err(ModelError::InvalidParameter {
-                    name: "mode".into(),
-                    value: other.to_string(),
-                    reason: "1 (labelled baseline eq. 9.39: h = xite sgn(s)) or 2 (the book's \
-                             adaptive fuzzy switching term)"
-                        .into(),
-                });
+                return Err(invalid(
+                    "mode",
+                    other,
+                    "1 (labelled baseline eq. 9.39: h = xite sgn(s)) or 2 (the book's \
+                     adaptive fuzzy switching term)",
+                ));
             }
         };
         self.plant = plant;
@@ -277,7 +267,6 @@ impl Model for SwitchingFuzzySMC {
 
     fn declare(d: &mut Declarer) -> Vars {
         let gains = Gains::default();
-        let p = PendulumParams::default();
         let amplitude = d
             .real("amplitude")
             .describe("reference amplitude of x_d = A sin(w t) (book: 0.1)")
@@ -322,30 +311,7 @@ impl Model for SwitchingFuzzySMC {
             .min(1)
             .max(2)
             .parameter(2);
-        let g = d
-            .real("g")
-            .describe("gravity in the controller's model")
-            .unit("m/s2")
-            .min(0.0)
-            .parameter(p.g);
-        let mc = d
-            .real("mc")
-            .describe("cart mass in the controller's model")
-            .unit("kg")
-            .min(0.0)
-            .parameter(p.mc);
-        let m = d
-            .real("m")
-            .describe("pole mass in the controller's model")
-            .unit("kg")
-            .min(0.0)
-            .parameter(p.m);
-        let l = d
-            .real("l")
-            .describe("pole half length in the controller's model")
-            .unit("m")
-            .min(0.0)
-            .parameter(p.l);
+        let plant = PendulumParams::declare(d, &MODEL_TEXTS);
         let theta = d
             .real("theta")
             .describe("measured pole angle x1")
@@ -407,10 +373,7 @@ impl Model for SwitchingFuzzySMC {
             theta_h0,
             fixed_p,
             mode,
-            g,
-            mc,
-            m,
-            l,
+            plant,
             theta,
             dtheta,
             u,
