@@ -481,13 +481,7 @@ impl<M: Model> Instance<M> {
     fn non_finite(&self) -> Option<String> {
         let reals = &self.store.reals;
         let finite = |r: &u32| reals.get(*r as usize).is_none_or(|x| x.is_finite());
-        // x - x is 0 for a finite x and NaN otherwise: one sum, no branch per value.
-        let sum: f64 = self
-            .checked_finite
-            .iter()
-            .map(|&r| reals.get(r as usize).map_or(0.0, |x| x - x))
-            .sum();
-        if sum == 0.0 {
+        if self.checked_finite.iter().all(finite) {
             return None;
         }
         self.describe_non_finite(finite)
@@ -854,11 +848,14 @@ impl<M: Model> Instance<M> {
                 // The step starts from outputs consistent with the inputs at tc when the model
                 // integrates what `outputs` computed (e.g. a PI term), even if the host set
                 // inputs and stepped without reading any output.
-                if M::STEP_READS_OUTPUTS && s.refresh_due() {
-                    if let Err(e) = s.recompute_or_restore() {
-                        s.needs_outputs = true;
-                        return Err(e);
-                    }
+                let refreshed = if M::STEP_READS_OUTPUTS && s.refresh_due() {
+                    s.recompute_or_restore()
+                } else {
+                    Ok(())
+                };
+                if let Err(e) = refreshed {
+                    s.needs_outputs = true;
+                    return Err(e);
                 }
                 // Outputs at `end` are computed lazily, at the first read after the step: a
                 // Gauss-Seidel host sets new inputs before it reads a direct-feedthrough

@@ -99,6 +99,8 @@ impl FuzzyEquivalentSMC {
 
 impl Model for FuzzyEquivalentSMC {
     type Vars = Vars;
+    // No state to integrate: the step reads nothing at all.
+    const STEP_READS_OUTPUTS: bool = false;
 
     fn meta() -> ModelMeta {
         ModelMeta {

@@ -229,6 +229,8 @@ disturbance from another FMU).";
 
 impl Model for InvertedPendulum {
     type Vars = Vars;
+    // The step integrates theta and dtheta from u and d_ext; `outputs` only computes d.
+    const STEP_READS_OUTPUTS: bool = false;
 
     fn meta() -> ModelMeta {
         ModelMeta {

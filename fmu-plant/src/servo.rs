@@ -141,6 +141,8 @@ E(t) (use it to inject a disturbance from another FMU).";
 
 impl Model for ServoPlant {
     type Vars = Vars;
+    // The step integrates theta and dtheta from u and d_ext; `outputs` only computes e.
+    const STEP_READS_OUTPUTS: bool = false;
 
     fn meta() -> ModelMeta {
         ModelMeta {

@@ -378,6 +378,8 @@ the book code's (see the notes); <code>physical</code> = 1 selects the textbook 
 
 impl Model for TwoLinkManipulator {
     type Vars = Vars;
+    // The step integrates q and dq from the torques; `outputs` only computes the friction.
+    const STEP_READS_OUTPUTS: bool = false;
 
     fn meta() -> ModelMeta {
         ModelMeta {
