@@ -311,7 +311,6 @@ fn get(system: &System, instances: &mut [Instance], port: Port) -> Result<Value>
     instances[port.component].get(system.variable(port))
 }
 
-
 /// How the observed variables are read: the Real ones of each component in one call.
 struct Observation {
     /// Per component with observed Reals: (component, value references, positions in the

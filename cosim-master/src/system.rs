@@ -7,6 +7,7 @@ use crate::fmi::model_description::closest;
 use crate::fmi::{Causality, Fmu, ScalarVariable};
 use crate::ssp::SystemStructure;
 use crate::value::{Value, VarType};
+use rayon::prelude::*;
 
 /// One variable of one component: indices into [`System::components`] and
 /// into that component's `ModelDescription::variables`.
@@ -155,10 +156,17 @@ impl System {
         let at = |line: usize, m: String| {
             Error::System(format!("{} line {line}: {m}", ssp.path.display()))
         };
+        // Loading an FMU is mostly inflating its shared library: the components' FMUs are
+        // unpacked in parallel, then checked in file order (same messages, same order).
+        let mut fmus: Vec<Option<Result<Fmu>>> = ssp
+            .components
+            .par_iter()
+            .map(|c| c.source.is_file().then(|| Fmu::load(&c.source)))
+            .collect();
         // index in system.components of each ssp component that loaded
         let mut loaded: Vec<Option<usize>> = Vec::with_capacity(ssp.components.len());
-        for c in &ssp.components {
-            if !c.source.is_file() {
+        for (c, fmu) in ssp.components.iter().zip(fmus.iter_mut()) {
+            let Some(fmu) = fmu.take() else {
                 d.errors.push(Error::System(format!(
                     "component {} (line {} of {}): the FMU {} does not exist",
                     c.name,
@@ -168,16 +176,15 @@ impl System {
                 )));
                 loaded.push(None);
                 continue;
-            }
-            let index =
-                match Fmu::load(&c.source).and_then(|fmu| system.add_component(&c.name, fmu)) {
-                    Ok(i) => i,
-                    Err(e) => {
-                        d.errors.push(e);
-                        loaded.push(None);
-                        continue;
-                    }
-                };
+            };
+            let index = match fmu.and_then(|fmu| system.add_component(&c.name, fmu)) {
+                Ok(i) => i,
+                Err(e) => {
+                    d.errors.push(e);
+                    loaded.push(None);
+                    continue;
+                }
+            };
             loaded.push(Some(index));
             for connector in &c.connectors {
                 if let Err(e) = system.check_connector(index, connector, &ssp.path) {

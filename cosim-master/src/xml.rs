@@ -176,14 +176,21 @@ mod tests {
         let lines: Vec<&str> = doc.lines().collect();
         for v in &root.children {
             let i = v.attr("i").unwrap();
-            assert!(lines[v.line - 1].contains(&format!("i=\"{i}\"")), "variable {i} at line {}", v.line);
+            assert!(
+                lines[v.line - 1].contains(&format!("i=\"{i}\"")),
+                "variable {i} at line {}",
+                v.line
+            );
             for w in &v.children {
                 assert_eq!(w.line, v.line);
             }
         }
         assert_eq!(root.children.len(), 20_000);
         // An error after a long document still names its line.
-        let bad = format!("{}<V i=\"x\" i=\"y\"/>\n</Root>\n", &doc[..doc.len() - "</Root>\n".len()]);
+        let bad = format!(
+            "{}<V i=\"x\" i=\"y\"/>\n</Root>\n",
+            &doc[..doc.len() - "</Root>\n".len()]
+        );
         let err = parse(&bad).unwrap_err();
         assert!(err.starts_with("line 20003:"), "{err}");
     }
