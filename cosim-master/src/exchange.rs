@@ -11,10 +11,23 @@
 //!
 //! For the 9.1 loop this is 4 calls per point instead of 6 (`plant.theta`, `plant.dtheta` ->
 //! `ctrl` together, then `ctrl.u` -> `plant`).
+//!
+//! **Observed variables ride along** ([`Exchange::observe`]): an observed Real of a component
+//! is read in that component's last group read of the point, when nothing written to the
+//! component after that read can change it:
+//! * Gauss-Seidel: no input written to the component later in `P` is among the variable's
+//!   declared dependencies (`ModelStructure`; a variable without declared dependencies, or
+//!   that is not an output, depends on every input);
+//! * Jacobi: always, since every read of a point comes before every write.
+//!
+//! So the value is the one a separate `fmi2GetReal` after the exchange would return (the
+//! propagation order already relies on the same declared dependencies). For 9.1 under
+//! Gauss-Seidel every observed output rides along: 4 calls per point instead of 6.
 
 use crate::error::{Error, Result};
 use crate::fmi::Instance;
-use crate::system::{Conversion, Link, System};
+use crate::master::Algorithm;
+use crate::system::{Conversion, Link, Port, System};
 use crate::value::{Value, VarType};
 
 /// The receivers of one group in one component.
@@ -35,8 +48,11 @@ enum Group {
     /// Real connections from one component.
     Reals {
         from: usize,
-        /// Value references read from `from`.
+        /// Value references read from `from`: those of the connections, then the observed
+        /// variables that ride along (read only at points that are recorded).
         vrs: Vec<u32>,
+        /// How many of `vrs` are the connections'.
+        linked: usize,
         receivers: Vec<Receiver>,
         /// The connections, for messages.
         links: Vec<Link>,
@@ -78,6 +94,7 @@ impl Exchange {
                 groups.push(Group::Reals {
                     from,
                     vrs: Vec::new(),
+                    linked: 0,
                     receivers: Vec::new(),
                     links: Vec::new(),
                     read: Vec::new(),
@@ -85,6 +102,7 @@ impl Exchange {
             }
             let Some(Group::Reals {
                 vrs,
+                linked,
                 receivers,
                 links,
                 read,
@@ -95,6 +113,7 @@ impl Exchange {
             };
             let slot = vrs.len();
             vrs.push(system.variable(link.from).value_reference);
+            *linked += 1;
             read.push(0.0);
             links.push(link);
             let to = link.to.component;
@@ -118,30 +137,110 @@ impl Exchange {
         Exchange { groups }
     }
 
-    /// Gauss-Seidel: each group is read, then written, in order.
+    /// Let the observed Reals `observed` ride along with the group reads where the rules of
+    /// the module documentation allow it, for stepping with `algorithm`. Returns, for each
+    /// observed variable, where its value will be after a recorded exchange
+    /// (`(group, position)`, see [`Self::value`]), or `None` if it must be read separately.
+    pub(crate) fn observe(
+        &mut self,
+        system: &System,
+        observed: &[Port],
+        algorithm: Algorithm,
+    ) -> Vec<Option<(usize, usize)>> {
+        let mut at = Vec::with_capacity(observed.len());
+        for &port in observed {
+            at.push(self.ride_along(system, port, algorithm));
+        }
+        at
+    }
+
+    fn ride_along(
+        &mut self,
+        system: &System,
+        port: Port,
+        algorithm: Algorithm,
+    ) -> Option<(usize, usize)> {
+        if system.variable(port).var_type != VarType::Real {
+            return None;
+        }
+        let c = port.component;
+        let last = self
+            .groups
+            .iter()
+            .rposition(|g| matches!(g, Group::Reals { from, .. } if *from == c))?;
+        if algorithm == Algorithm::GaussSeidel {
+            // Inputs of `c` written after its last read, as variable indices.
+            let mut written = Vec::new();
+            for g in &self.groups[last + 1..] {
+                match g {
+                    Group::Reals { links, .. } => written.extend(
+                        links.iter().filter(|l| l.to.component == c).map(|l| l.to.variable),
+                    ),
+                    Group::Single { link, .. } if link.to.component == c => {
+                        written.push(link.to.variable)
+                    }
+                    Group::Single { .. } => {}
+                }
+            }
+            let md = system.components[c].fmu.description();
+            let deps = md.input_dependencies(port.variable);
+            if written.iter().any(|w| deps.contains(w)) {
+                return None;
+            }
+        }
+        let Group::Reals { vrs, read, .. } = &mut self.groups[last] else {
+            unreachable!("rposition found a Reals group");
+        };
+        vrs.push(system.variable(port).value_reference);
+        read.push(0.0);
+        Some((last, vrs.len() - 1))
+    }
+
+    /// A value read by the last exchange: `at` as returned by [`Self::observe`].
+    pub(crate) fn value(&self, (group, position): (usize, usize)) -> f64 {
+        match &self.groups[group] {
+            Group::Reals { read, .. } => read[position],
+            Group::Single { .. } => f64::NAN,
+        }
+    }
+
+    /// Gauss-Seidel: each group is read, then written, in order. With `record`, the
+    /// observed variables that ride along are read too.
     pub(crate) fn propagate(
         &mut self,
         system: &System,
         instances: &mut [Instance],
         t: f64,
+        record: bool,
     ) -> Result<()> {
         for g in &mut self.groups {
-            read(g, system, instances, t)?;
+            read(g, system, instances, t, record)?;
             write(g, system, instances, t)?;
         }
         Ok(())
     }
 
-    /// Jacobi: every group is read first, then every group is written.
-    pub(crate) fn exchange_delayed(
+    /// Jacobi, first half: every group is read (with `record`, with its observed variables).
+    pub(crate) fn read_all(
+        &mut self,
+        system: &System,
+        instances: &mut [Instance],
+        t: f64,
+        record: bool,
+    ) -> Result<()> {
+        for g in &mut self.groups {
+            read(g, system, instances, t, record)?;
+        }
+        Ok(())
+    }
+
+    /// Jacobi, second half: every group is written.
+    pub(crate) fn write_all(
         &mut self,
         system: &System,
         instances: &mut [Instance],
         t: f64,
     ) -> Result<()> {
-        for g in &mut self.groups {
-            read(g, system, instances, t)?;
-        }
         for g in &mut self.groups {
             write(g, system, instances, t)?;
         }
@@ -149,17 +248,27 @@ impl Exchange {
     }
 }
 
-fn read(g: &mut Group, system: &System, instances: &mut [Instance], t: f64) -> Result<()> {
+fn read(
+    g: &mut Group,
+    system: &System,
+    instances: &mut [Instance],
+    t: f64,
+    record: bool,
+) -> Result<()> {
     match g {
         Group::Reals {
             from,
             vrs,
+            linked,
             links,
             read,
             ..
-        } => instances[*from]
-            .get_real(vrs, read)
-            .map_err(|e| annotate(e, system, links, t)),
+        } => {
+            let n = if record { vrs.len() } else { *linked };
+            instances[*from]
+                .get_real(&vrs[..n], &mut read[..n])
+                .map_err(|e| annotate(e, system, links, t))
+        }
         Group::Single { link, pending } => {
             let v = instances[link.from.component]
                 .get(system.variable(link.from))

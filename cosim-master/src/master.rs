@@ -29,17 +29,23 @@
 //!      noSetFMUStatePriorToCurrentPoint=true)`; then propagate (as 5), so an
 //!      output is read only after the inputs it depends on were set at
 //!      `t_{k+1}`; observe at `t_{k+1}`.
-//!    * Jacobi: for each `C_i`: `fmi2DoStep` as above; observe at `t_{k+1}`;
-//!      then read every connection's start (in `P` order) and only then set
+//!    * Jacobi: for each `C_i`: `fmi2DoStep` as above; read every
+//!      connection's start (in `P` order); observe at `t_{k+1}`; only then set
 //!      every end. Each connection is one step late, as in libcosim.
 //! 9. for each `C_i`: `fmi2Terminate`, then `fmi2FreeInstance`.
 //!
 //! Observation, only at points with `k % decimate == 0`, reads the observed
-//! Real variables of each component with one `fmi2GetReal` (components in
-//! the order they first appear among the observed variables, value
-//! references in the order given), then every other observed variable with
-//! one `fmi2Get<T>` each, in the order given. Getters do not change an FMU's
-//! state, so the values are those of one call per variable.
+//! variables at the point's state: after the exchange under Gauss-Seidel, between
+//! the exchange's reads and its writes under Jacobi. An observed Real rides along
+//! with its component's last exchange read when nothing written to the component
+//! after that read can change it (by `ModelStructure` dependencies under
+//! Gauss-Seidel, always under Jacobi: `exchange.rs`); the other Reals of each
+//! component are read with one `fmi2GetReal` (components in the order they first
+//! appear among the observed variables, value references in the order given),
+//! then every other observed variable with one `fmi2Get<T>` each, in the order
+//! given. Getters do not change an FMU's state, so the values are those of one
+//! call per variable after the exchange. At `t0` every observed variable is read
+//! by itself.
 
 use crate::error::{Error, Result};
 use crate::exchange::Exchange;
@@ -248,15 +254,18 @@ pub fn run_with_parameters(
     for inst in &mut instances {
         inst.enter_initialization_mode()?;
     }
-    exchange.propagate(system, &mut instances, options.start)?;
+    exchange.propagate(system, &mut instances, options.start, false)?;
     for inst in &mut instances {
         inst.exit_initialization_mode()?;
     }
-    exchange.propagate(system, &mut instances, options.start)?;
+    exchange.propagate(system, &mut instances, options.start, false)?;
     let mut values = Vec::with_capacity(observed.len());
-    let mut observation = Observation::new(system, observed);
-    observation.read(system, &mut instances, &mut values)?;
+    // At t0 every observed variable is read by itself; while stepping, those that can ride
+    // along with the exchange's reads do (see exchange.rs).
+    Observation::new(system, observed, &[]).read(system, &mut instances, &exchange, &mut values)?;
     observer.observe(grid.at(0), &values)?;
+    let along = exchange.observe(system, observed, options.algorithm);
+    let mut observation = Observation::new(system, observed, &along);
 
     for k in 0..grid.steps() {
         let (t, t_next) = (grid.at(k), grid.at(k + 1));
@@ -266,18 +275,19 @@ pub fn run_with_parameters(
         let record = (k + 1) % decimate == 0;
         match options.algorithm {
             Algorithm::GaussSeidel => {
-                exchange.propagate(system, &mut instances, t_next)?;
+                exchange.propagate(system, &mut instances, t_next, record)?;
                 if record {
-                    observation.read(system, &mut instances, &mut values)?;
+                    observation.read(system, &mut instances, &exchange, &mut values)?;
                     observer.observe(t_next, &values)?;
                 }
             }
             Algorithm::Jacobi => {
+                exchange.read_all(system, &mut instances, t_next, record)?;
                 if record {
-                    observation.read(system, &mut instances, &mut values)?;
+                    observation.read(system, &mut instances, &exchange, &mut values)?;
                     observer.observe(t_next, &values)?;
                 }
-                exchange.exchange_delayed(system, &mut instances, t_next)?;
+                exchange.write_all(system, &mut instances, t_next)?;
             }
         }
     }
@@ -311,8 +321,13 @@ fn get(system: &System, instances: &mut [Instance], port: Port) -> Result<Value>
     instances[port.component].get(system.variable(port))
 }
 
-/// How the observed variables are read: the Real ones of each component in one call.
+/// How the observed variables are read: those that ride along with the exchange from its
+/// buffers, the other Real ones of each component in one call, the rest one by one.
 struct Observation {
+    /// Number of observed variables.
+    count: usize,
+    /// Observed variables read by the exchange: (position, where in the exchange).
+    along: Vec<(usize, (usize, usize))>,
     /// Per component with observed Reals: (component, value references, positions in the
     /// observed list).
     reals: Vec<(usize, Vec<u32>, Vec<usize>)>,
@@ -323,10 +338,16 @@ struct Observation {
 }
 
 impl Observation {
-    fn new(system: &System, observed: &[Port]) -> Self {
+    /// `along[i]` (if given) says where the exchange puts observed variable `i`.
+    fn new(system: &System, observed: &[Port], along: &[Option<(usize, usize)>]) -> Self {
         let mut reals: Vec<(usize, Vec<u32>, Vec<usize>)> = Vec::new();
         let mut others = Vec::new();
+        let mut by_exchange = Vec::new();
         for (i, &p) in observed.iter().enumerate() {
+            if let Some(Some(at)) = along.get(i) {
+                by_exchange.push((i, *at));
+                continue;
+            }
             let var = system.variable(p);
             if var.var_type != VarType::Real {
                 others.push((i, p));
@@ -342,23 +363,27 @@ impl Observation {
         }
         let longest = reals.iter().map(|(_, v, _)| v.len()).max().unwrap_or(0);
         Observation {
+            count: observed.len(),
+            along: by_exchange,
             reals,
             others,
             buffer: vec![0.0; longest],
         }
     }
 
-    /// Reads every observed variable into `out`, in the order they were requested.
+    /// Reads every observed variable into `out`, in the order they were requested (those
+    /// that ride along from `exchange`, which has just read them).
     fn read(
         &mut self,
         system: &System,
         instances: &mut [Instance],
+        exchange: &Exchange,
         out: &mut Vec<Value>,
     ) -> Result<()> {
-        out.resize(
-            self.reals.iter().map(|(_, v, _)| v.len()).sum::<usize>() + self.others.len(),
-            Value::Real(0.0),
-        );
+        out.resize(self.count, Value::Real(0.0));
+        for &(i, at) in &self.along {
+            out[i] = Value::Real(exchange.value(at));
+        }
         for (c, vrs, at) in &self.reals {
             let buffer = &mut self.buffer[..vrs.len()];
             instances[*c].get_real(vrs, buffer)?;
