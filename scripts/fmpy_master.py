@@ -47,6 +47,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from fmpy import extract, read_model_description  # noqa: E402
+from fmpy.fmi1 import FMICallException  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 from fsmc_tools.results import CsvWriter  # noqa: E402
@@ -467,6 +468,11 @@ def main(argv: list[str] | None = None) -> int:
         n = master.run(Path(args.output), args.algorithm, args.step, args.stop, args.param,
                        args.start, args.time_base)
     except (MasterError, SspError) as err:
+        print(f"fmpy_master: {err}", file=sys.stderr)
+        return 1
+    except FMICallException as err:
+        # A failed FMI call outside doStep (a getter, a setter, initialization): the FMU's own
+        # message went to the log above; say which call failed instead of a traceback.
         print(f"fmpy_master: {err}", file=sys.stderr)
         return 1
     finally:

@@ -273,9 +273,12 @@ def test_a_missing_fis_file_named_with_accents_fails_the_run(tmp_path):
                            "-p", f"ctrl.fis_file={missing}"],
                           capture_output=True, text=True, cwd=REPO,
                           env={**os.environ, "PYTHONPATH": str(SCRIPTS)})
-    assert proc.returncode != 0
+    assert proc.returncode == 1
     assert "AttributeError" not in proc.stderr
     assert str(missing) in proc.stdout + proc.stderr    # the FMU's log names the exact path
+    # A failed FMI call outside doStep is a one-line message naming the call, not a traceback.
+    assert "Traceback" not in proc.stderr, proc.stderr
+    assert "fmpy_master: fmi2" in proc.stderr, proc.stderr
 
 
 @pytest.mark.parametrize("value,cell", [("true", "1"), ("false", "0")])
