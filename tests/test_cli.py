@@ -78,7 +78,7 @@ RAMP = '''
 from pythonfmu import Fmi2Slave, Fmi2Causality, Fmi2Variability, Real
 
 class Ramp(Fmi2Slave):
-    """y = r + slope*t (Real only, for masters that record numbers only)."""
+    """y = r + slope*t: one Real output from two Real parameters."""
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self.r, self.slope, self.t = 0.0, 0.0, 0.0
