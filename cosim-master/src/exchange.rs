@@ -22,7 +22,9 @@
 //!
 //! So the value is the one a separate `fmi2GetReal` after the exchange would return (the
 //! propagation order already relies on the same declared dependencies). For 9.1 under
-//! Gauss-Seidel every observed output rides along: 4 calls per point instead of 6.
+//! Gauss-Seidel every observed output rides along, so recording all of them costs no call:
+//! 4 getters and setters per point instead of 6 (the exchange's 4, then one `fmi2GetReal`
+//! per component).
 
 use crate::error::{Error, Result};
 use crate::fmi::Instance;
