@@ -194,10 +194,10 @@ impl InvertedPendulum {
         let disturbance = match s[v.disturbance] {
             0 => Disturbance::None,
             1 => {
-                let width = s[v.d_width];
-                if width.is_nan() || width <= 0.0 {
-                    return Err(invalid("d_width", width, "the Gaussian width must be > 0 s"));
-                }
+                let width = check("d_width", s[v.d_width])
+                    .what("the Gaussian width")
+                    .unit("s")
+                    .positive()?;
                 Disturbance::Gaussian { amplitude: s[v.d_amp], center: s[v.d_center], width }
             }
             2 => Disturbance::Sine { amplitude: s[v.d_sine_amp], omega: s[v.d_sine_omega] },
@@ -410,5 +410,31 @@ impl Model for InvertedPendulum {
             self.params = PendulumParams::default();
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2_export::testing::Runner;
+
+    /// The Gaussian of 9.1 needs a finite width > 0 (as the servo's E_width): 0, NaN and +inf
+    /// are refused at initialization with a message naming d_width; the book's 0.5 s is taken.
+    #[test]
+    fn the_gaussian_width_must_be_finite_and_positive() {
+        for bad in [0.0, -0.5, f64::NAN, f64::INFINITY] {
+            let mut r = Runner::<InvertedPendulum>::new(None).unwrap();
+            r.set_real("d_width", bad);
+            let err = r.initialize(0.0).unwrap_err();
+            assert!(
+                matches!(err, ModelError::InvalidParameter { ref name, .. } if name == "d_width"),
+                "{bad}: {err}"
+            );
+            assert!(err.to_string().contains("must be finite and > 0 s"), "{err}");
+        }
+        let mut r = Runner::<InvertedPendulum>::new(None).unwrap();
+        r.initialize(0.0).unwrap();
+        // d(0) = 5 exp(-(0 - 5)^2 / (2 * 0.5^2)) = 5 exp(-50) (SPEC 1.1).
+        assert_eq!(r.real("d"), 5.0 * (-50.0f64).exp());
     }
 }
