@@ -86,6 +86,19 @@ pub struct DefaultExperiment {
     pub tolerance: Option<f64>,
 }
 
+impl DefaultExperiment {
+    /// From t = 0 to `stop_time` (s) with communication step `step_size` (s), no tolerance:
+    /// a fixed-step run as the book's (every model of this project).
+    pub fn fixed_step(stop_time: f64, step_size: f64) -> Self {
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time,
+            step_size,
+            tolerance: None,
+        }
+    }
+}
+
 /// A text of the model's facts: a literal for a model with a fixed interface
 /// (`"...".into()`, no allocation), an owned `String` for one whose interface is built at run
 /// time (e.g. from a `.fis` file), so that nothing has to be leaked to get a `'static` text.

@@ -481,12 +481,10 @@ fn meta_of(options: &FisOptions, fis_name: &str, kind: FisKind) -> ModelMeta {
         description: format!("Fuzzy controller '{fis_name}' from a MATLAB .fis rule base (fis2fmu)").into(),
         author: "fis2fmu (fsmc-fmu project)".into(),
         version: "1.0.0".into(),
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 10.0,
-            step_size: if o.sample_period > 0.0 { o.sample_period } else { 1e-3 },
-            tolerance: None,
-        },
+        default_experiment: DefaultExperiment::fixed_step(
+            10.0,
+            if o.sample_period > 0.0 { o.sample_period } else { 1e-3 },
+        ),
         log_categories: fmi2_export::log_categories(&[(
             crate::LOG_RULE_BASE,
             "Loading and evaluating the fuzzy rule base",

@@ -227,12 +227,7 @@ impl Model for FuzzyFrictionCompensation {
             description: "Adaptive fuzzy friction compensation of a two-link manipulator (Liu Ch. 9, section 9.4, SPEC 4.3)".into(),
             author: "fsmc-fmu project".into(),
             version: "1.0.0".into(),
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                step_size: 2.5e-4,
-                tolerance: None,
-            },
+            default_experiment: DefaultExperiment::fixed_step(10.0, 2.5e-4),
             log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \

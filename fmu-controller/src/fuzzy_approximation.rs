@@ -247,12 +247,7 @@ impl Model for FuzzyApproxSMC {
             description: "Sliding-mode control with adaptive fuzzy approximation of f(x) for the inverted pendulum (Liu Ch. 9, section 9.3)".into(),
             author: "fsmc-fmu project".into(),
             version: "1.0.0".into(),
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                step_size: 1e-3,
-                tolerance: None,
-            },
+            default_experiment: DefaultExperiment::fixed_step(10.0, 1e-3),
             log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \

@@ -225,12 +225,7 @@ impl Model for FuzzySwitchGainSMC {
             description: "Sliding-mode control with fuzzy switching-gain regulation for a servo (Liu Ch. 9, section 9.2)".into(),
             author: "fsmc-fmu project".into(),
             version: "1.0.0".into(),
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                step_size: 1e-3,
-                tolerance: None,
-            },
+            default_experiment: DefaultExperiment::fixed_step(10.0, 1e-3),
             log_categories: fmi2_export::log_categories(&[(
                 crate::LOG_RULE_BASE,
                 "Loading and evaluating the fuzzy rule base",

@@ -189,12 +189,7 @@ impl Model for SwitchingFuzzySMC {
             description: "Adaptive SMC with a fuzzy switching term for the inverted pendulum (Liu Ch. 9, section 9.5, SPEC 5)".into(),
             author: "fsmc-fmu project".into(),
             version: "1.0.0".into(),
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 50.0,
-                step_size: 1e-3,
-                tolerance: None,
-            },
+            default_experiment: DefaultExperiment::fixed_step(50.0, 1e-3),
             log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \

@@ -150,12 +150,7 @@ impl Model for ServoPlant {
             description: "Servo theta'' = -25 theta' + 133 u + E(t) with a Gaussian load disturbance (Liu Ch. 9, SPEC 2.1): plant of 9.2".into(),
             author: "fsmc-fmu project".into(),
             version: "1.0.0".into(),
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                step_size: 1e-3,
-                tolerance: None,
-            },
+            default_experiment: DefaultExperiment::fixed_step(10.0, 1e-3),
             log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \

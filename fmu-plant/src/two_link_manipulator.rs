@@ -387,12 +387,7 @@ impl Model for TwoLinkManipulator {
             description: "Two-link manipulator with joint friction 15 dq + 6 sgn(dq) (Liu Ch. 9, SPEC 4.1): plant of 9.4".into(),
             author: "fsmc-fmu project".into(),
             version: "1.0.0".into(),
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                step_size: 2.5e-4,
-                tolerance: None,
-            },
+            default_experiment: DefaultExperiment::fixed_step(10.0, 2.5e-4),
             log_categories: Vec::new(),
             documentation: Documentation {
                 book_section: "Liu, Advanced Sliding Mode Control for Mechanical Systems, \
